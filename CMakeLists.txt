@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+project(caper VERSION 0.1.0 DESCRIPTION "Contact-timing and trajectory optimization for 3D jumping"
+        LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(CAPER_WERROR "Treat compiler warnings as errors (on under CI)" OFF)
+option(CAPER_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+option(CAPER_BUILD_TESTS "Build the tests" ON)
+option(CAPER_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+include(cmake/CaperDependencies.cmake)
+include(cmake/CaperTargets.cmake)
+
+add_subdirectory(framework)
+add_subdirectory(models)
+add_subdirectory(optimization)
+add_subdirectory(systems)
+add_subdirectory(examples)
+if(CAPER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(CAPER_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

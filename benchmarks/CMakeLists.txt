@@ -1,0 +1,8 @@
+# One benchmark program per layer, written to build/bin.
+foreach(bench framework models optimization systems)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_${bench}.cc)
+    add_executable(bench_${bench} bench_${bench}.cc)
+    target_link_libraries(bench_${bench} PRIVATE caper_${bench} benchmark::benchmark)
+    caper_set_warnings(bench_${bench})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+# the demo diagram; filled in with the simulator
