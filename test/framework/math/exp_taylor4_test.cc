@@ -97,8 +97,9 @@ TEST(ExpTaylor4Test, OrthogonalityErrorGrowsAsThetaToTheSixthOver72) {
   double log_ratio = 0.0;
   for (int k = 0; k < samples; ++k) log_ratio += (y[k] - 6.0 * x[k]) / samples;
   EXPECT_NEAR(std::exp(log_ratio) * 72.0, 1.0, 0.02);
-  // The free fit's coefficient is looser (slope and intercept are correlated) but close.
-  EXPECT_NEAR(coefficient * 72.0, 1.0, 0.2);
+  // The free fit's coefficient as well (its slope and intercept are correlated, so this is the
+  // stricter test of the two).
+  EXPECT_NEAR(coefficient * 72.0, 1.0, 0.02);
 }
 
 }  // namespace
