@@ -4,8 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Geometry>
-
+#include "framework/math/so3.h"
 #include "models/srb/srb_dynamics.h"
 
 namespace caper::srb {
@@ -31,20 +30,10 @@ struct LocalState {
   }
 };
 
-Eigen::Matrix3d ExpSo3(const Eigen::Vector3d& theta) {
-  const double angle = theta.norm();
-  if (angle < 1e-12) {
-    Eigen::Matrix3d hat;
-    hat << 0, -theta.z(), theta.y(), theta.z(), 0, -theta.x(), -theta.y(), theta.x(), 0;
-    return Eigen::Matrix3d::Identity() + hat;
-  }
-  return Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
-}
-
 LocalRates Rates(const SrbModel<double>& model, const Eigen::Matrix3d& base_rotation,
                  const LocalState& x, const Eigen::Ref<const Eigen::Matrix3Xd>& forces,
                  const Eigen::Ref<const Eigen::Matrix3Xd>& foot_positions) {
-  const Eigen::Matrix3d rotation = base_rotation * ExpSo3(x.theta);
+  const Eigen::Matrix3d rotation = base_rotation * math::Exp(x.theta);
   const SrbAcceleration<double> acc = ComputeSrbAcceleration(model, rotation, x.angular_velocity,
                                                              x.position, forces, foot_positions);
   const Eigen::Vector3d& w = x.angular_velocity;
@@ -77,7 +66,7 @@ SrbState IntegrateSrbStep(const SrbModel<double>& model, const SrbState& state,
   const double w = dt / 6.0;
   SrbState next;
   const Eigen::Vector3d theta = w * (k1.theta + 2.0 * k2.theta + 2.0 * k3.theta + k4.theta);
-  next.rotation = r0 * ExpSo3(theta);
+  next.rotation = r0 * math::Exp(theta);
   next.position =
       state.position + w * (k1.position + 2.0 * k2.position + 2.0 * k3.position + k4.position);
   next.velocity =

@@ -9,16 +9,9 @@
 #include <Eigen/LU>
 #include <unsupported/Eigen/AutoDiff>
 
-namespace caper::srb {
+#include "framework/math/scalar.h"
 
-namespace internal {
-// The double value of a scalar, for checking inputs whatever the scalar type.
-inline double ScalarValue(double x) { return x; }
-template <typename Derivatives>
-double ScalarValue(const Eigen::AutoDiffScalar<Derivatives>& x) {
-  return ScalarValue(x.value());
-}
-}  // namespace internal
+namespace caper::srb {
 
 // Parameters of a single rigid body standing in for the whole robot: mass m (kg), rotational
 // inertia I_b about the centre of mass in body axes (kg·m²), and the gravity vector g in world
@@ -35,14 +28,14 @@ class SrbModel {
   // 1e-9 relative) and positive definite, and gravity is finite.
   SrbModel(const T& mass, const Matrix3& inertia, const Vector3& gravity = DefaultGravity())
       : mass_(mass), inertia_(inertia), gravity_(gravity) {
-    const double m = internal::ScalarValue(mass);
+    const double m = math::ScalarValue(mass);
     if (!(m > 0.0) || !std::isfinite(m)) {
       throw std::invalid_argument("SrbModel: mass must be positive and finite, got " +
                                   std::to_string(m));
     }
     Eigen::Matrix3d values;
     for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) values(i, j) = internal::ScalarValue(inertia(i, j));
+      for (int j = 0; j < 3; ++j) values(i, j) = math::ScalarValue(inertia(i, j));
     }
     if (!values.allFinite() || (values - values.transpose()).norm() > 1e-9 * values.norm()) {
       throw std::invalid_argument("SrbModel: inertia must be finite and symmetric");
@@ -51,7 +44,7 @@ class SrbModel {
       throw std::invalid_argument("SrbModel: inertia must be positive definite");
     }
     for (int i = 0; i < 3; ++i) {
-      if (!std::isfinite(internal::ScalarValue(gravity(i)))) {
+      if (!std::isfinite(math::ScalarValue(gravity(i)))) {
         throw std::invalid_argument("SrbModel: gravity must be finite");
       }
     }
