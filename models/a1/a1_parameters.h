@@ -30,6 +30,7 @@ struct TorqueRange {
 // no-load speed q̇_0 = V_max/(gr·Kt); with gr = 8.5 and Kt = 4/34 N·m/A, gr·Kt = 1 V·s/rad, so
 // q̇_0 = 21.5 rad/s. The stall torque V_max·Kt·gr/R ≈ 62 N·m exceeds 33.5, so the cap holds up to
 // q̇ = q̇_0 - 33.5·R/(Kt·gr)² ≈ 9.9 rad/s.
+// The numbers are those of the authors' code (gr = 8.5); the paper's Table I rounds gr to 9.
 struct ActuatorModel {
   double gear_ratio = 8.5;
   double torque_constant = 4.0 / 34.0;                             // Kt at the motor, N·m/A

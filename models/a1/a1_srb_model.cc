@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "models/a1/a1_parameters.h"
+
 namespace caper::a1 {
 
 Eigen::Matrix3d A1TrunkInertia() {
@@ -13,13 +15,14 @@ Eigen::Matrix3d A1TrunkInertia() {
 }
 
 srb::SrbModel<double> MakeA1SrbModel(A1SrbInertia inertia) {
+  const double mass = A1Parameters{}.total_mass;
   switch (inertia) {
     case A1SrbInertia::kCompositeCrouch:
-      return srb::SrbModel<double>(kA1TotalMass, kA1CompositeInertiaCrouch.asDiagonal());
+      return srb::SrbModel<double>(mass, kA1CompositeInertiaCrouch.asDiagonal());
     case A1SrbInertia::kCompositeStanding:
-      return srb::SrbModel<double>(kA1TotalMass, kA1CompositeInertiaStanding.asDiagonal());
+      return srb::SrbModel<double>(mass, kA1CompositeInertiaStanding.asDiagonal());
     case A1SrbInertia::kTrunkOnly:
-      return srb::SrbModel<double>(kA1TotalMass, A1TrunkInertia());
+      return srb::SrbModel<double>(mass, A1TrunkInertia());
   }
   throw std::invalid_argument("MakeA1SrbModel: unknown inertia option");
 }

@@ -25,11 +25,12 @@ inline const Eigen::Vector3d kA1CompositeInertiaCrouch{0.1124, 0.3684, 0.4309};
 inline const Eigen::Vector3d kA1CompositeInertiaStanding{0.1423, 0.3880, 0.4206};
 // Full trunk inertia about the trunk COM, trunk axes, kg·m² (the URDF's trunk link).
 Eigen::Matrix3d A1TrunkInertia();
-// Mass of the whole robot, kg (the URDF's sum) and the rounded value of the paper's Table I.
-inline constexpr double kA1TotalMass = 12.453;
+// The rounded whole-robot mass of the paper's Table I, kg (the URDF's sum is
+// A1Parameters::total_mass, 12.453 kg).
 inline constexpr double kA1PaperMass = 12.0;
 
-// The SRB model with the whole-robot mass and the chosen inertia, gravity (0, 0, -9.81).
+// The SRB model with the whole-robot mass (A1Parameters::total_mass) and the chosen inertia,
+// gravity (0, 0, -9.81).
 srb::SrbModel<double> MakeA1SrbModel(A1SrbInertia inertia = A1SrbInertia::kCompositeCrouch);
 
 }  // namespace caper::a1
