@@ -57,9 +57,10 @@ constexpr void CheckMatrix3() {
 
 /// Hat(w): the skew-symmetric matrix with Hat(w) * x = w x x.
 template <typename Derived>
-Matrix3<typename Derived::Scalar> Hat(const Eigen::MatrixBase<Derived>& w) {
+Matrix3<typename Derived::Scalar> Hat(const Eigen::MatrixBase<Derived>& w_in) {
   internal::CheckVector3<Derived>();
   using T = typename Derived::Scalar;
+  const Vector3<T> w = w_in;  // evaluates expressions once
   Matrix3<T> S;
   S << T(0), -w(2), w(1),  //
       w(2), T(0), -w(0),   //
@@ -69,9 +70,10 @@ Matrix3<typename Derived::Scalar> Hat(const Eigen::MatrixBase<Derived>& w) {
 
 /// Vee(S) of the skew part (S - S^T) / 2 of any 3x3 matrix S; Vee(Hat(w)) = w exactly.
 template <typename Derived>
-Vector3<typename Derived::Scalar> Vee(const Eigen::MatrixBase<Derived>& S) {
+Vector3<typename Derived::Scalar> Vee(const Eigen::MatrixBase<Derived>& S_in) {
   internal::CheckMatrix3<Derived>();
   using T = typename Derived::Scalar;
+  const Matrix3<T> S = S_in;  // evaluates expressions once
   return Vector3<T>((S(2, 1) - S(1, 2)) / T(2), (S(0, 2) - S(2, 0)) / T(2),
                     (S(1, 0) - S(0, 1)) / T(2));
 }
@@ -134,9 +136,10 @@ Matrix3<typename Derived::Scalar> ExpTaylor4(const Eigen::MatrixBase<Derived>& w
 /// Never returns NaN for finite input; for a matrix far from any rotation it returns a finite,
 /// meaningless vector.
 template <typename Derived>
-Vector3<typename Derived::Scalar> Log(const Eigen::MatrixBase<Derived>& R) {
+Vector3<typename Derived::Scalar> Log(const Eigen::MatrixBase<Derived>& R_in) {
   internal::CheckMatrix3<Derived>();
   using T = typename Derived::Scalar;
+  const Matrix3<T> R = R_in;  // evaluates expressions once
   using std::atan2;
   using std::sqrt;
   const Vector3<T> v = Vee(R);
@@ -251,9 +254,10 @@ Matrix3<typename Derived::Scalar> QuaternionToRotation(const Eigen::MatrixBase<D
 /// The unit quaternion (x, y, z, w) of a rotation matrix, with w >= 0 (Shepperd's method: the
 /// largest of the four squared components is computed first, so it is accurate at every angle).
 template <typename Derived>
-Vector4<typename Derived::Scalar> RotationToQuaternion(const Eigen::MatrixBase<Derived>& R) {
+Vector4<typename Derived::Scalar> RotationToQuaternion(const Eigen::MatrixBase<Derived>& R_in) {
   internal::CheckMatrix3<Derived>();
   using T = typename Derived::Scalar;
+  const Matrix3<T> R = R_in;  // evaluates expressions once
   using std::sqrt;
   const T trace = R.trace();
   // 4 q_k^2 - 1 for w and x, y, z: trace and 2 R_kk - trace.

@@ -98,6 +98,27 @@ TEST(So3AutoDiffTest, LogDerivativesMatchFiniteDifferencesInAllNineEntries) {
   }
 }
 
+TEST(So3AutoDiffTest, LogDerivativesAreFiniteAtExactlyPi) {
+  // Log jumps between +axis and -axis at pi, so only finiteness is asked for here; the
+  // derivative along the rotation's own axis is still exact: d|Log| / dtheta = 1.
+  for (const Vector3d& axis :
+       {Vector3d(Vector3d::UnitZ()), Vector3d(Vector3d(1, 2, 3).normalized())}) {
+    const Matrix3d R = Eigen::AngleAxisd(kPi, axis).toRotationMatrix();
+    const Eigen::MatrixXd J = DerivativesOf(Log(Seed(R)), 9);
+    EXPECT_TRUE(J.allFinite());
+    Eigen::Matrix<Ad, 3, 1> w;
+    for (int k = 0; k < 3; ++k) w(k) = Ad(kPi * axis(k), 1, 0);
+    // Seeded along d/dtheta: w = theta axis, derivative axis.
+    for (int k = 0; k < 3; ++k) w(k).derivatives()(0) = axis(k);
+    const Eigen::Matrix<Ad, 3, 1> back = Log(Exp(w));
+    Vector3d d_back;
+    for (int k = 0; k < 3; ++k) d_back(k) = back(k).derivatives()(0);
+    EXPECT_TRUE(d_back.allFinite());
+    // Whichever sign Log picks (theta axis, or -(2 pi - theta) axis), d/dtheta is +axis.
+    EXPECT_NEAR((d_back - axis).norm(), 0.0, 1e-9);
+  }
+}
+
 TEST(So3AutoDiffTest, LogOfExpHasTheIdentityDerivative) {
   // d/dw Log(Exp(w)) = I exactly for |w| < pi, through every branch of both functions.
   std::mt19937 rng(3);

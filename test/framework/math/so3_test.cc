@@ -145,6 +145,18 @@ TEST(So3Test, RotationErrorIsTheRelativeRotationVector) {
   }
 }
 
+TEST(So3Test, AcceptsEigenExpressions) {
+  const Matrix3d A = AngleAxis(0.9, Vector3d(1, 2, 2));
+  const Matrix3d B = AngleAxis(-0.4, Vector3d(0, 1, 3));
+  const Matrix3d relative = A.transpose() * B;
+  EXPECT_EQ(Log(A.transpose() * B), Log(relative));
+  EXPECT_EQ(Vee(A.transpose() * B), Vee(relative));
+  Eigen::Matrix<double, 6, 1> x;
+  x << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6;
+  EXPECT_EQ(Exp(x.tail<3>()), Exp(Vector3d(0.4, 0.5, 0.6)));
+  EXPECT_EQ(Hat(2.0 * x.head<3>()), Hat(Vector3d(0.2, 0.4, 0.6)));
+}
+
 TEST(So3Test, RightJacobianLinearizesExpToSecondOrder) {
   std::mt19937 rng(8);
   for (double angle : {0.0, 1e-5, 9.9e-3, 1.01e-2, 0.7, 2.0, 3.0}) {
