@@ -4,6 +4,11 @@
 function(caper_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Woverloaded-virtual)
+  # GCC 12 at -O3 reports -Wrestrict inside libstdc++ for `"literal" + std::string&&` (GCC bug
+  # 105651, fixed in GCC 13): a false positive in the library, not in our code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(CAPER_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

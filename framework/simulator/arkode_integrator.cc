@@ -1,0 +1,109 @@
+#include "framework/simulator/arkode_integrator.h"
+
+#include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_erkstep.h>
+
+#include "framework/simulator/sundials_support.h"
+
+namespace caper {
+
+ArkodeIntegrator::ArkodeIntegrator(IntegratorSettings settings, Method method, int butcher_table)
+    : Integrator(settings), method_(method), butcher_table_(butcher_table) {}
+
+ArkodeIntegrator::~ArkodeIntegrator() { Free(); }
+
+void ArkodeIntegrator::Free() {
+  if (memory_ == nullptr) return;
+  if (method_ == Method::kExplicit) {
+    ERKStepFree(&memory_);
+  } else {
+    ARKStepFree(&memory_);
+  }
+  memory_ = nullptr;
+}
+
+std::string ArkodeIntegrator::name() const {
+  return method_ == Method::kExplicit ? "ARKODE ERK" : "ARKODE DIRK";
+}
+
+void ArkodeIntegrator::DoInitialize(double t0, const Eigen::VectorXd& x0) {
+  Free();
+  workspace_ = std::make_unique<internal::SundialsWorkspace>();
+  internal::SundialsWorkspace& w = *workspace_;
+  w.rhs = [this](double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                 Eigen::Ref<Eigen::VectorXd> xdot) { EvalDerivatives(t, x, xdot); };
+  w.SetState(x0);
+  const IntegratorSettings& s = settings_;
+  if (method_ == Method::kExplicit) {
+    memory_ = ERKStepCreate(&internal::SundialsWorkspace::Trampoline, t0, w.y, w.context);
+    if (memory_ == nullptr) throw std::runtime_error(name() + ": ERKStepCreate failed");
+    w.Check(ERKStepSetUserData(memory_, &w), name(), "ERKStepSetUserData", t0);
+    w.Check(ERKStepSStolerances(memory_, s.relative_tolerance, s.absolute_tolerance), name(),
+            "ERKStepSStolerances", t0);
+    const int table = butcher_table_ >= 0 ? butcher_table_ : ARKODE_DORMAND_PRINCE_7_4_5;
+    w.Check(ERKStepSetTableNum(memory_, static_cast<ARKODE_ERKTableID>(table)), name(),
+            "ERKStepSetTableNum", t0);
+    w.Check(ERKStepSetMaxNumSteps(memory_, s.max_steps_per_call), name(), "ERKStepSetMaxNumSteps",
+            t0);
+    if (s.max_step > 0) w.Check(ERKStepSetMaxStep(memory_, s.max_step), name(), "SetMaxStep", t0);
+    if (s.fixed_step > 0) {
+      w.Check(ERKStepSetFixedStep(memory_, s.fixed_step), name(), "ERKStepSetFixedStep", t0);
+    }
+  } else {
+    memory_ = ARKStepCreate(nullptr, &internal::SundialsWorkspace::Trampoline, t0, w.y, w.context);
+    if (memory_ == nullptr) throw std::runtime_error(name() + ": ARKStepCreate failed");
+    w.Check(ARKStepSetUserData(memory_, &w), name(), "ARKStepSetUserData", t0);
+    w.Check(ARKStepSStolerances(memory_, s.relative_tolerance, s.absolute_tolerance), name(),
+            "ARKStepSStolerances", t0);
+    w.CreateDenseSolver();
+    w.Check(ARKStepSetLinearSolver(memory_, w.solver, w.matrix), name(), "ARKStepSetLinearSolver",
+            t0);
+    const int table = butcher_table_ >= 0 ? butcher_table_ : ARKODE_SDIRK_5_3_4;
+    w.Check(ARKStepSetTableNum(memory_, static_cast<ARKODE_DIRKTableID>(table), ARKODE_ERK_NONE),
+            name(), "ARKStepSetTableNum", t0);
+    w.Check(ARKStepSetMaxNumSteps(memory_, s.max_steps_per_call), name(), "ARKStepSetMaxNumSteps",
+            t0);
+    if (s.max_step > 0) w.Check(ARKStepSetMaxStep(memory_, s.max_step), name(), "SetMaxStep", t0);
+    if (s.fixed_step > 0) {
+      w.Check(ARKStepSetFixedStep(memory_, s.fixed_step), name(), "ARKStepSetFixedStep", t0);
+    }
+  }
+}
+
+void ArkodeIntegrator::DoReinitialize(double t, const Eigen::VectorXd& x) {
+  internal::SundialsWorkspace& w = *workspace_;
+  w.SetState(x);
+  if (method_ == Method::kExplicit) {
+    w.Check(ERKStepReset(memory_, t, w.y), name(), "ERKStepReset", t);
+  } else {
+    w.Check(ARKStepReset(memory_, t, w.y), name(), "ARKStepReset", t);
+  }
+}
+
+void ArkodeIntegrator::DoIntegrateTo(double t_stop, Eigen::VectorXd* x) {
+  internal::SundialsWorkspace& w = *workspace_;
+  double t_reached = time();
+  if (method_ == Method::kExplicit) {
+    w.Check(ERKStepSetStopTime(memory_, t_stop), name(), "ERKStepSetStopTime", t_reached);
+    w.Check(ERKStepEvolve(memory_, t_stop, w.y, &t_reached, ARK_NORMAL), name(), "ERKStepEvolve",
+            t_reached);
+  } else {
+    w.Check(ARKStepSetStopTime(memory_, t_stop), name(), "ARKStepSetStopTime", t_reached);
+    w.Check(ARKStepEvolve(memory_, t_stop, w.y, &t_reached, ARK_NORMAL), name(), "ARKStepEvolve",
+            t_reached);
+  }
+  w.GetState(x);
+}
+
+long ArkodeIntegrator::DoCountSteps() const {
+  long steps = 0;
+  if (memory_ == nullptr) return 0;
+  if (method_ == Method::kExplicit) {
+    ERKStepGetNumSteps(memory_, &steps);
+  } else {
+    ARKStepGetNumSteps(memory_, &steps);
+  }
+  return steps;
+}
+
+}  // namespace caper
