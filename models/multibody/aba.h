@@ -1,0 +1,91 @@
+#pragma once
+
+// Articulated-body algorithm (Featherstone, RBDA Table 7.1), in body frames: the forward dynamics
+// qdd = M(q)^-1 (tau - C(q, v) v - g(q)) in O(n), written to data.ddq (size nv).
+//   pass 1: v_i, c_i = v_i x S_i qd_i, IA_i = I_i, pA_i = v_i x* I_i v_i
+//   pass 2: U_i = IA_i S_i, D_i = S_i^T U_i, u_i = tau_i - S_i^T pA_i,
+//           IA_p += pX*i (IA_i - U_i D_i^-1 U_i^T) iXp, pA_p += pX*i (pA_i + Ia_i c_i + U_i D_i^-1
+//           u_i)
+//   pass 3: a_i = iXp a_p + c_i (a_0 = -g), qdd_i = D_i^-1 (u_i - U_i^T a_i), a_i += S_i qdd_i.
+// Joint damping and friction are not part of these dynamics. Also fills liMi, oMi, v, a_gf.
+
+#include <Eigen/Cholesky>
+
+#include "models/multibody/data.h"
+#include "models/multibody/joint_motion.h"
+
+namespace caper::multibody {
+
+template <typename T>
+const VectorX<T>& Aba(const Model& model, DataTpl<T>& data, const InputVector<T>& q,
+                      const InputVector<T>& v, const InputVector<T>& tau) {
+  for (int i = 1; i < model.njoints; ++i) {
+    data.liMi[i] = JointPlacement(model, i, q);
+    const int p = model.parent[i];
+    const Vector6<T> vj = JointMotion(model, i, v);
+    if (p > 0) {
+      data.oMi[i] = data.oMi[p] * data.liMi[i];
+      data.v[i] = data.liMi[i].ActInvMotion(data.v[p]) + vj;
+      data.c[i] = CrossMotion(data.v[i], vj);
+    } else {
+      data.oMi[i] = data.liMi[i];
+      data.v[i] = vj;
+      data.c[i].setZero();
+    }
+    const SpatialInertiaTpl<T> inertia = model.inertia[i].template cast<T>();
+    data.IA[i] = inertia.Matrix();
+    data.pA[i] = CrossForce(data.v[i], inertia.Apply(data.v[i]));
+  }
+  for (int i = model.njoints - 1; i > 0; --i) {
+    const int iv = model.idx_v[i];
+    const int p = model.parent[i];
+    if (model.joint_type[i] == JointType::kFree) {
+      data.U[i] = data.IA[i];
+      data.Dinv[i] = data.IA[i].ldlt().solve(Matrix6<T>::Identity());
+      data.u[i] = tau.template segment<6>(iv) - data.pA[i];
+      if (p > 0) {
+        // Ia = IA - IA IA^-1 IA = 0: only the bias is transmitted.
+        const Vector6<T> pa = data.pA[i] + data.u[i];
+        data.pA[p] += data.liMi[i].ActForce(pa);
+      }
+    } else {
+      const Vector6<T> s = JointAxisMotion(model, i).template cast<T>();
+      const Vector6<T> ucol = data.IA[i] * s;
+      data.U[i].col(0) = ucol;
+      const T dinv = T(1) / s.dot(ucol);
+      data.Dinv[i](0, 0) = dinv;
+      const T u = tau[iv] - s.dot(data.pA[i]);
+      data.u[i][0] = u;
+      if (p > 0) {
+        const Matrix6<T> ia = data.IA[i] - (ucol * dinv) * ucol.transpose();
+        const Vector6<T> pa = data.pA[i] + ia * data.c[i] + ucol * (dinv * u);
+        data.IA[p] += data.liMi[i].ActInertiaMatrix(ia);
+        data.pA[p] += data.liMi[i].ActForce(pa);
+      }
+    }
+  }
+  Vector6<T> world_acceleration = Vector6<T>::Zero();
+  world_acceleration.template head<3>() = -model.gravity.template cast<T>();
+  for (int i = 1; i < model.njoints; ++i) {
+    const int iv = model.idx_v[i];
+    const int p = model.parent[i];
+    const Vector6<T> parent_acceleration = p > 0 ? data.a_gf[p] : world_acceleration;
+    Vector6<T> acc = data.liMi[i].ActInvMotion(parent_acceleration) + data.c[i];
+    if (model.joint_type[i] == JointType::kFree) {
+      const Vector6<T> qdd = data.Dinv[i] * (data.u[i] - data.U[i].transpose() * acc);
+      data.ddq.template segment<6>(iv) = qdd;
+      acc += qdd;
+    } else {
+      const T qdd = data.Dinv[i](0, 0) * (data.u[i][0] - data.U[i].col(0).dot(acc));
+      data.ddq[iv] = qdd;
+      acc += JointAxisMotion(model, i).template cast<T>() * qdd;
+    }
+    data.a_gf[i] = acc;
+  }
+  return data.ddq;
+}
+
+extern template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::VectorXd&,
+                                                   const Eigen::VectorXd&, const Eigen::VectorXd&);
+
+}  // namespace caper::multibody
