@@ -58,7 +58,7 @@ void ArkodeIntegrator::DoInitialize(double t0, const Eigen::VectorXd& x0) {
     w.CreateDenseSolver();
     w.Check(ARKStepSetLinearSolver(memory_, w.solver, w.matrix), name(), "ARKStepSetLinearSolver",
             t0);
-    const int table = butcher_table_ >= 0 ? butcher_table_ : ARKODE_SDIRK_5_3_4;
+    const int table = butcher_table_ >= 0 ? butcher_table_ : ARKODE_ARK436L2SA_DIRK_6_3_4;
     w.Check(ARKStepSetTableNum(memory_, static_cast<ARKODE_DIRKTableID>(table), ARKODE_ERK_NONE),
             name(), "ARKStepSetTableNum", t0);
     w.Check(ARKStepSetMaxNumSteps(memory_, s.max_steps_per_call), name(), "ARKStepSetMaxNumSteps",
