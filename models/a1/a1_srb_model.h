@@ -13,7 +13,7 @@ namespace caper::a1 {
 // computed from the URDF's links (test/models/a1/a1_srb_model_test.cc recomputes them); they are
 // 1-2 % below the values tabulated for the unitree_mujoco A1, whose hips sit a few mm further out.
 // The multibody model (CRBA / centroidal inertia) computes the same for any pose. The trunk-only
-// inertia, about 7x smaller, is what many A1 MPC codes and the paper's Table I use.
+// inertia, 6-7x smaller, is what many A1 MPC codes and the paper's Table I use.
 enum class A1SrbInertia {
   kCompositeCrouch,    // legs at (0, 1.2566, -2.355), the pre-jump crouch
   kCompositeStanding,  // legs at (0, 0.9, -1.8)
