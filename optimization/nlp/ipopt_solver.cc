@@ -1,0 +1,300 @@
+#include "optimization/nlp/ipopt_solver.h"
+
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpTNLP.hpp>
+
+namespace caper::opt {
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+using Map = Eigen::Map<Eigen::VectorXd>;
+
+// Ipopt treats |bound| >= 1e19 as absent.
+double ClampBound(double value) { return std::max(-1e20, std::min(1e20, value)); }
+
+// The Program seen as an Ipopt TNLP. Evaluations forward to the Program, which writes in place.
+class ProgramTnlp final : public Ipopt::TNLP {
+ public:
+  ProgramTnlp(Program& program, const SolverOptions& options, bool exact_hessian,
+              SolverResult& result)
+      : program_(program), options_(options), exact_hessian_(exact_hessian), result_(result) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = program_.num_variables();
+    m = program_.num_constraints();
+    nnz_jac_g = static_cast<Index>(program_.jacobian_pattern().size());
+    nnz_h_lag = exact_hessian_ ? static_cast<Index>(program_.hessian_pattern().size()) : 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = ClampBound(program_.variable_lower()[i]);
+      x_u[i] = ClampBound(program_.variable_upper()[i]);
+    }
+    for (Index i = 0; i < m; ++i) {
+      g_l[i] = ClampBound(program_.constraint_lower()[i]);
+      g_u[i] = ClampBound(program_.constraint_upper()[i]);
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
+                          Index m, bool init_lambda, Number* lambda) override {
+    const SolverResult* warm = options_.warm_start;
+    if (init_x) {
+      Map(x, n) = warm != nullptr ? warm->x : program_.InitialValues();
+    }
+    if (init_z) {
+      if (warm == nullptr) return false;
+      Map(z_L, n) = warm->lower_bound_multipliers;
+      Map(z_U, n) = warm->upper_bound_multipliers;
+    }
+    if (init_lambda) {
+      if (warm == nullptr) return false;
+      Map(lambda, m) = warm->constraint_multipliers;
+    }
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
+    obj_value = program_.EvaluateCost(ConstMap(x, n));
+    return std::isfinite(obj_value);
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
+    Map gradient(grad_f, n);
+    program_.EvaluateCostGradient(ConstMap(x, n), gradient);
+    return true;
+  }
+
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    Map values(g, m);
+    program_.EvaluateConstraints(ConstMap(x, n), values);
+    return true;
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele_jac, Index* iRow, Index* jCol,
+                  Number* values) override {
+    if (values == nullptr) {
+      const SparsityPattern& pattern = program_.jacobian_pattern();
+      for (Index k = 0; k < nele_jac; ++k) {
+        iRow[k] = pattern[k].row;
+        jCol[k] = pattern[k].col;
+      }
+      return true;
+    }
+    Map jacobian(values, nele_jac);
+    program_.EvaluateJacobian(ConstMap(x, n), jacobian);
+    return true;
+  }
+
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index nele_hess, Index* iRow, Index* jCol, Number* values) override {
+    if (!exact_hessian_) return false;
+    if (values == nullptr) {
+      const SparsityPattern& pattern = program_.hessian_pattern();
+      for (Index k = 0; k < nele_hess; ++k) {
+        iRow[k] = pattern[k].row;
+        jCol[k] = pattern[k].col;
+      }
+      return true;
+    }
+    Map hessian(values, nele_hess);
+    program_.EvaluateHessian(ConstMap(x, n), obj_factor, ConstMap(lambda, m), hessian);
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    result_.x = ConstMap(x, n);
+    result_.lower_bound_multipliers = ConstMap(z_L, n);
+    result_.upper_bound_multipliers = ConstMap(z_U, n);
+    result_.constraint_multipliers = ConstMap(lambda, m);
+    finalized_ = true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr,
+                             Number inf_du, Number, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    result_.iterations = iter;
+    if (!options_.iteration_callback) return true;
+    return options_.iteration_callback({iter, obj_value, inf_pr, inf_du});
+  }
+
+  bool finalized() const { return finalized_; }
+
+ private:
+  Program& program_;
+  const SolverOptions& options_;
+  bool exact_hessian_;
+  SolverResult& result_;
+  bool finalized_ = false;
+};
+
+const char* IpoptStatusName(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
+  }
+  return "unknown";
+}
+
+SolverStatus ToSolverStatus(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return SolverStatus::kSolved;
+    case Ipopt::Solved_To_Acceptable_Level:
+    case Ipopt::Feasible_Point_Found:
+      return SolverStatus::kAcceptable;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolverStatus::kInfeasible;
+    case Ipopt::User_Requested_Stop:
+      return SolverStatus::kUserStop;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return SolverStatus::kMaxIterations;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolverStatus::kMaxTime;
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+    case Ipopt::Invalid_Problem_Definition:
+    case Ipopt::Invalid_Option:
+      return SolverStatus::kInvalidProblem;
+    default:
+      return SolverStatus::kNumericalFailure;
+  }
+}
+
+void SetOption(Ipopt::IpoptApplication& app, const std::string& name, const std::string& value) {
+  if (!app.Options()->SetStringValue(name, value)) {
+    throw std::invalid_argument("IpoptSolver: option '" + name + "' rejected value '" + value +
+                                "'");
+  }
+}
+void SetOption(Ipopt::IpoptApplication& app, const std::string& name, int value) {
+  if (!app.Options()->SetIntegerValue(name, value)) {
+    throw std::invalid_argument("IpoptSolver: option '" + name + "' rejected value " +
+                                std::to_string(value));
+  }
+}
+void SetOption(Ipopt::IpoptApplication& app, const std::string& name, double value) {
+  if (!app.Options()->SetNumericValue(name, value)) {
+    throw std::invalid_argument("IpoptSolver: option '" + name + "' rejected value " +
+                                std::to_string(value));
+  }
+}
+
+void CheckWarmStart(const Program& program, const SolverResult& warm) {
+  const Eigen::Index n = program.num_variables();
+  const Eigen::Index m = program.num_constraints();
+  if (warm.x.size() != n || warm.lower_bound_multipliers.size() != n ||
+      warm.upper_bound_multipliers.size() != n || warm.constraint_multipliers.size() != m) {
+    throw std::invalid_argument("IpoptSolver: warm start has x of size " +
+                                std::to_string(warm.x.size()) + " and " +
+                                std::to_string(warm.constraint_multipliers.size()) +
+                                " constraint multipliers, the program has " + std::to_string(n) +
+                                " variables and " + std::to_string(m) + " constraints");
+  }
+}
+
+}  // namespace
+
+SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) {
+  program.Build();
+  const bool exact_hessian = options.hessian == HessianMode::kExact ||
+                             (options.hessian == HessianMode::kAuto && program.HasExactHessian());
+  if (exact_hessian && !program.HasExactHessian()) {
+    throw std::invalid_argument(
+        "IpoptSolver: HessianMode::kExact but not every block of the program has a Hessian");
+  }
+  if (options.warm_start != nullptr) CheckWarmStart(program, *options.warm_start);
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  SetOption(*app, "sb", std::string("yes"));
+  SetOption(*app, "print_level", options.print_level);
+  SetOption(*app, "tol", options.tolerance);
+  SetOption(*app, "max_iter", options.max_iterations);
+  if (options.max_wall_time_s > 0.0) SetOption(*app, "max_cpu_time", options.max_wall_time_s);
+  if (!exact_hessian) SetOption(*app, "hessian_approximation", std::string("limited-memory"));
+  if (options.warm_start != nullptr) {
+    SetOption(*app, "warm_start_init_point", std::string("yes"));
+    SetOption(*app, "warm_start_bound_push", 1e-9);
+    SetOption(*app, "warm_start_mult_bound_push", 1e-9);
+  }
+  for (const auto& [name, value] : options.string_options) SetOption(*app, name, value);
+  for (const auto& [name, value] : options.int_options) SetOption(*app, name, value);
+  for (const auto& [name, value] : options.double_options) SetOption(*app, name, value);
+
+  SolverResult result;
+  const auto start = std::chrono::steady_clock::now();
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  bool finalized = false;
+  if (status == Ipopt::Solve_Succeeded) {
+    Ipopt::SmartPtr<ProgramTnlp> tnlp = new ProgramTnlp(program, options, exact_hessian, result);
+    status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(tnlp)));
+    finalized = tnlp->finalized();
+  }
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  result.status = ToSolverStatus(status);
+  result.backend_status = std::string("Ipopt: ") + IpoptStatusName(status);
+  if (!finalized) {
+    result.x = options.warm_start != nullptr ? options.warm_start->x : program.InitialValues();
+  }
+  result.objective = program.EvaluateCost(result.x);
+  result.max_constraint_violation = program.MaxConstraintViolation(result.x);
+  result.success =
+      (result.status == SolverStatus::kSolved || result.status == SolverStatus::kAcceptable) &&
+      result.max_constraint_violation <= options.constraint_tolerance;
+  return result;
+}
+
+}  // namespace caper::opt

@@ -1,0 +1,25 @@
+#pragma once
+
+#include "optimization/nlp/solver.h"
+
+namespace caper::opt {
+
+/// Ipopt 3.11 (interior point, MUMPS linear solver) through its TNLP interface.
+///
+/// Mapping of the common options: tolerance -> `tol`, max_iterations -> `max_iter`,
+/// max_wall_time_s -> `max_cpu_time` (Ipopt 3.11 only limits CPU time), print_level ->
+/// `print_level`, HessianMode::kLimitedMemory (or kAuto without exact Hessians) ->
+/// `hessian_approximation limited-memory`. A warm start sets `warm_start_init_point yes` and
+/// small bound pushes, and hands Ipopt the previous x, λ, z_L and z_U. The pass-through maps
+/// are applied last, so they win. The banner is suppressed (`sb yes`).
+///
+/// The iteration callback receives Ipopt's iteration number, objective and the primal and dual
+/// infeasibility (intermediate_callback); returning false stops with kUserStop.
+class IpoptSolver final : public Solver {
+ public:
+  /// Throws std::invalid_argument on an option Ipopt rejects (naming it), a warm start whose
+  /// sizes differ from the program, or HessianMode::kExact for a program without Hessians.
+  SolverResult Solve(Program& program, const SolverOptions& options) override;
+};
+
+}  // namespace caper::opt

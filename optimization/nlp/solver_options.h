@@ -1,0 +1,47 @@
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "optimization/nlp/solver_result.h"
+
+namespace caper::opt {
+
+/// What a solver reports after each iteration.
+struct IterationInfo {
+  int iteration = 0;
+  double objective = 0.0;
+  double primal_infeasibility = 0.0;
+  double dual_infeasibility = 0.0;
+};
+
+/// How the Lagrangian Hessian is obtained.
+enum class HessianMode {
+  kAuto,           // exact when the Program provides it, else limited-memory
+  kExact,          // exact; Solve throws std::invalid_argument if the Program lacks it
+  kLimitedMemory,  // the back end's quasi-Newton approximation (Ipopt L-BFGS)
+};
+
+/// Options common to the back ends. Back-end specific options are passed through by name
+/// (Ipopt option names for IpoptSolver; see NloptSolver for the names it knows); they override
+/// the common fields. An unknown or ill-typed name makes Solve throw std::invalid_argument.
+struct SolverOptions {
+  double tolerance = 1e-8;             // convergence tolerance (Ipopt `tol`, NLopt ftol/xtol)
+  double constraint_tolerance = 1e-6;  // allowed violation for `success`
+  int max_iterations = 3000;           // Ipopt iterations; NLopt objective evaluations
+  double max_wall_time_s = 0.0;        // 0: no limit
+  int print_level = 0;                 // Ipopt print_level (0: silent)
+  HessianMode hessian = HessianMode::kAuto;
+  /// Start from this previous result (x and, for Ipopt, all multipliers) instead of the
+  /// Program's initial guess. Sizes must match the Program. Not owned.
+  const SolverResult* warm_start = nullptr;
+  /// Called after each iteration; return false to stop (status kUserStop).
+  std::function<bool(const IterationInfo&)> iteration_callback;
+
+  std::map<std::string, std::string> string_options;
+  std::map<std::string, int> int_options;
+  std::map<std::string, double> double_options;
+};
+
+}  // namespace caper::opt

@@ -1,0 +1,19 @@
+#include "optimization/qp/dense_qp.h"
+
+#include <limits>
+
+namespace caper::opt {
+
+void DenseQp::Resize(int n, int num_eq, int num_in) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  hessian.setZero(n, n);
+  gradient.setZero(n);
+  equality_matrix.setZero(num_eq, n);
+  equality_rhs.setZero(num_eq);
+  inequality_matrix.setZero(num_in, n);
+  inequality_rhs.setZero(num_in);
+  lower.setConstant(n, -kInf);
+  upper.setConstant(n, kInf);
+}
+
+}  // namespace caper::opt
