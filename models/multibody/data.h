@@ -22,9 +22,10 @@ class DataTpl {
   std::vector<SE3Tpl<T>> oMi, liMi;
   std::vector<SE3Tpl<T>> oMf;  ///< per frame: placement in the world (UpdateFramePlacements)
   std::vector<Vector6<T>> v, a, a_gf, f;
-  VectorX<T> tau;  ///< RNEA output (size nv)
-  VectorX<T> ddq;  ///< ABA output (size nv)
-  MatrixX<T> M;    ///< CRBA output, both triangles filled (nv x nv)
+  VectorX<T> tau;      ///< RNEA output (size nv)
+  VectorX<T> ddq;      ///< ABA output (size nv)
+  MatrixX<T> M;        ///< CRBA output, both triangles filled (nv x nv)
+  VectorX<T> zero_nv;  ///< nv zeros, for algorithms that run others with a zero input
 
   // Composite rigid-body inertias: in the body frame (CRBA) and in the world frame (centroidal).
   std::vector<SpatialInertiaTpl<T>> Ycrb, oYcrb;
@@ -61,6 +62,7 @@ DataTpl<T>::DataTpl(const Model& model)
       tau(VectorX<T>::Zero(model.nv)),
       ddq(VectorX<T>::Zero(model.nv)),
       M(MatrixX<T>::Zero(model.nv, model.nv)),
+      zero_nv(VectorX<T>::Zero(model.nv)),
       Ycrb(model.njoints),
       oYcrb(model.njoints),
       IA(model.njoints, Matrix6<T>::Zero()),

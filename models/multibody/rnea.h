@@ -84,10 +84,7 @@ const VectorX<T>& ComputeGeneralizedGravity(const Model& model, DataTpl<T>& data
 template <typename T>
 const VectorX<T>& NonLinearEffects(const Model& model, DataTpl<T>& data, const InputVector<T>& q,
                                    const InputVector<T>& v) {
-  // The zero acceleration is built in a preallocated buffer (data.ddq is not an output here).
-  data.ddq.setZero();
-  const VectorX<T>& zero = data.ddq;
-  return Rnea(model, data, q, v, zero);
+  return Rnea(model, data, q, v, data.zero_nv);
 }
 
 extern template const Eigen::VectorXd& Rnea<double>(const Model&, Data&, const Eigen::VectorXd&,
