@@ -1,0 +1,95 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace caper::opt {
+
+/// An axis-aligned box the robot stands on or jumps off (world frame, m).
+struct Platform {
+  std::string name;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // full extents along x, y, z
+  double top() const { return center.z() + 0.5 * size.z(); }
+};
+
+/// One phase of the contact schedule: which feet are on the ground, with N_i knots and a duration
+/// T_i that the SRB timing optimization chooses in [min_duration, max_duration] (eq. 2g).
+struct ContactPhase {
+  std::string name;                      // e.g. "four_legs", "rear_legs", "flight"
+  std::vector<std::string> stance_feet;  // names from JumpTask::feet; empty for flight
+  int knots = 0;                         // N_i >= 1
+  double min_duration = 0.0;             // T_i,min > 0 (s)
+  double max_duration = 0.0;             // T_i,max >= T_i,min (s)
+  double initial_duration = 0.0;         // the solver's initial guess, in [min, max] (s)
+};
+
+/// The weights of the SRB cost (2): ε_Ω Ωᵀ Ω + ε_f fᵀ f + ε_R e_Rᵀ e_R per knot (ε_R, ε_Ω >> ε_f).
+struct SrbWeights {
+  double angular_velocity = 1.0;  // ε_Ω
+  double force = 1e-4;            // ε_f
+  double rotation = 10.0;         // ε_R
+};
+
+/// The kinematic box of eq. (2c) for one foot: in the body frame, relative to the COM, the foot
+/// stays within `radius` of `center`.
+struct FootWorkspace {
+  std::string foot;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+/// What the full-body optimization (§II-C) reads from a task; defaults are filled by the loader.
+struct FullBodySettings {
+  int pre_landing_knots = 0;               // a in §II-C: knots before the end at q_N^d, q̇ = 0
+  std::vector<double> final_joint_angles;  // q_N^d (12 for the A1), empty = the robot's stance
+  double weight_configuration = 1.0;       // ε_q
+  double weight_torque = 1e-3;             // ε_τ
+  double weight_terminal = 10.0;           // ε_N
+  double min_normal_force = 5.0;           // F_min (N)
+  bool joint_friction = false;             // model the joints' Coulomb friction in (4)
+};
+
+/// A jump as data: where the robot starts and lands, the terrain, the contact schedule and the
+/// optimization's settings. Loaded from YAML by LoadJumpTask; the paper's jumps ship as files in
+/// examples/tasks/. Positions are of the whole-body COM in the world frame (m); rotations are
+/// rotation vectors (axis × angle, rad) applied in the body frame, R_target = R_start·Exp(φ), and
+/// *unwrapped*: a double barrel roll is φ = (4π, 0, 0), not the identity.
+struct JumpTask {
+  std::string name;
+  std::string description;
+  std::string source;  // the file it was read from ("" when built in code)
+
+  std::string robot = "a1";
+  std::vector<std::string> feet = {"FR", "FL", "RR", "RL"};
+
+  Eigen::Vector3d start_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d start_rotation_vector = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target_rotation_vector = Eigen::Vector3d::Zero();
+
+  std::vector<Platform> platforms;  // besides the ground plane z = 0
+  std::vector<ContactPhase> phases;
+  double min_total_time = 0.0;  // T_min of (2g) (s)
+  double max_total_time = 0.0;  // T_max of (2g) (s)
+
+  double friction = 0.6;           // μ
+  double min_normal_force = 5.0;   // on a stance foot (N)
+  double max_normal_force = 250.0;
+  double min_body_clearance = 0.1;  // COM height above the terrain below it, at every knot (m)
+  double min_foot_clearance = 0.0;  // swing-foot height above the terrain (m)
+
+  std::vector<FootWorkspace> foot_workspaces;  // (2c); empty = the robot's defaults
+  SrbWeights srb_weights;
+  bool taylor_exponential = false;  // advance R by eq. (3) instead of the exact exponential
+  FullBodySettings full_body;
+
+  int total_knots() const {
+    int n = 0;
+    for (const ContactPhase& p : phases) n += p.knots;
+    return n;
+  }
+};
+
+}  // namespace caper::opt
