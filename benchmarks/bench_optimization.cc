@@ -36,8 +36,8 @@ DenseQp LandingQp() {
     a.block<3, 3>(0, 3 * i).setIdentity();
     a.block<3, 3>(3, 3 * i) = Hat(feet[i]);
   }
-  Eigen::Matrix<double, 6, 1> wrench;  // decelerate a landing body, with a small tilt correction
-  wrench << 1.0, -0.5, mass * (9.81 + 15.0), 0.8, -1.2, 0.3;
+  Eigen::Matrix<double, 6, 1> wrench;  // decelerate a body landing forward: friction and force limits bind
+  wrench << 200.0, -80.0, mass * (9.81 + 15.0), 0.8, -1.2, 0.3;
   Eigen::Matrix<double, 6, 1> weights;
   weights << 1, 1, 10, 20, 20, 10;
   DenseQp qp;
