@@ -1,1 +1,2 @@
 add_subdirectory(mass_spring_damper)
+add_subdirectory(cli)

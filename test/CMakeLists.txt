@@ -5,3 +5,9 @@ caper_add_tests(framework_tests DIRS framework/core framework/primitives framewo
 caper_add_tests(models_tests DIRS models/multibody models/srb models/contact models/a1 DEPS caper_models)
 caper_add_tests(optimization_tests DIRS optimization/nlp optimization/qp optimization/srb_timing
                 optimization/full_body optimization/jump_task DEPS caper_optimization)
+# The caper CLI's model command is tested by running the built binary.
+add_dependencies(models_tests caper)
+target_compile_definitions(models_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
+target_link_libraries(models_tests PRIVATE nlohmann_json::nlohmann_json)
+caper_add_tests(systems_tests DIRS systems/controllers systems/planners systems/plant
+                DEPS caper_systems)

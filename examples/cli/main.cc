@@ -1,0 +1,18 @@
+// caper: the command-line tool. Subcommands register themselves with Add<Name>Command(app).
+// Bad input inside a subcommand prints one line on stderr and exits with code 2.
+
+#include <CLI/CLI.hpp>
+
+#include "examples/cli/model_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"caper: contact-timing and trajectory optimization for 3D jumping"};
+  app.require_subcommand(1);
+  caper::cli::AddModelCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Error& e) {
+    return app.exit(e);
+  }
+  return 0;
+}
