@@ -68,7 +68,22 @@ SE3Tpl<T> JointPlacement(const Model& model, int i, const VectorX<T>& q) {
       return SE3Tpl<T>(r, p);
     }
     case JointType::kRevolute:
-    case JointType::kContinuous:
+    case JointType::kContinuous: {
+      const int k = model.principal_axis[i];
+      if (k >= 0) {
+        // xtree.R * Rot_k(q): mixes the two columns orthogonal to the axis.
+        using std::cos;
+        using std::sin;
+        const T s = sin(q[iq]), c = cos(q[iq]);
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        const Eigen::Matrix3d& rt = xtree.rotation();
+        Matrix3<T> r;
+        r.col(k) = rt.col(k).template cast<T>();
+        r.col(a) = c * rt.col(a).template cast<T>() + s * rt.col(b).template cast<T>();
+        r.col(b) = c * rt.col(b).template cast<T>() - s * rt.col(a).template cast<T>();
+        return SE3Tpl<T>(r, xtree.translation().template cast<T>());
+      }
+    }
       return SE3Tpl<T>(
           xtree.rotation().template cast<T>() * AxisAngleToRotation(model.joint_axis[i], q[iq]),
           xtree.translation().template cast<T>());

@@ -66,6 +66,8 @@ class Model {
   std::vector<std::string> joint_name{"universe"};
   std::vector<std::string> body_name{"universe"};
   std::vector<Eigen::Vector3d> joint_axis{Eigen::Vector3d::Zero()};
+  /// 0, 1, 2 when joint_axis is exactly +x, +y, +z (a cheaper joint rotation), else -1.
+  std::vector<int> principal_axis{-1};
   std::vector<SE3> joint_placement{SE3::Identity()};
   std::vector<SpatialInertia> inertia{SpatialInertia::Zero()};
   std::vector<int> idx_q{0}, idx_v{0}, nq_joint{0}, nv_joint{0};

@@ -77,6 +77,11 @@ class Builder {
     model_.joint_name.push_back(joint_name);
     model_.body_name.push_back(link_name);
     model_.joint_axis.push_back(axis);
+    int principal = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (axis == Eigen::Vector3d::Unit(k)) principal = k;
+    }
+    model_.principal_axis.push_back(principal);
     model_.joint_placement.push_back(placement);
     model_.inertia.push_back(SpatialInertia::Zero());
     std::vector<int> support = model_.support[parent];
