@@ -1,0 +1,35 @@
+# Lateral jump down: 0.3 m to the left (+y) off a box (paper §IV-A, Table II "lateral jump down").
+# The paper does not give the box: we chose 0.2 m high, its left edge at y = 0.15 m, so that the
+# start feet (y = +-0.13) stand on it and the landing feet (y = 0.17 .. 0.43) are on the ground.
+# Schedule (§IV-A): four legs, then flight. Paper's optimal timings: 0.52 s, 0.35 s.
+# Positions are of the whole-body COM (m), world frame, z up; the COM stands 0.27 m above the
+# surface under the feet at the start and at landing. Rotations are unwrapped rotation vectors in
+# the body frame. Knots: N_i ~ T_i / 0.02 s at the paper's optimal timings (Table II, 10 ms units);
+# the duration bounds leave the optimizer room around them, and the initial guesses are round
+# numbers, not the paper's answers.
+name: lateral_jump_down
+description: "0.3 m sideways (to the left) off a 0.2 m box; four legs, flight"
+robot: a1
+feet: [FR, FL, RR, RL]
+start: {position: [0.0, 0.0, 0.47]}
+target: {position: [0.0, 0.3, 0.27]}
+platforms:
+  - {name: box, center: [0.0, -0.175, 0.1], size: [1.0, 0.65, 0.2]}
+schedule:
+  - {name: four_legs, feet: [FR, FL, RR, RL], knots: 26, duration: [0.3, 0.8], initial: 0.5}
+  - {name: flight, feet: [], knots: 18, duration: [0.15, 0.6], initial: 0.35}
+total_time: [0.5, 1.4]
+friction: 0.6
+normal_force: [5.0, 250.0]
+clearance: {body: 0.1, foot: 0.0}
+taylor_exponential: true  # eq. (3), as in the paper (Remark 1)
+# Foot workspaces of eq. (2c), body frame relative to the COM: the foot contact point under each
+# hip (A1 hips at x = +-0.1805 m, y = +-(0.047 + 0.0838) m) at the nominal COM height 0.27 m; the
+# 0.12 m radius covers the crouch (COM about 0.17 m above the feet) to a nearly extended leg.
+foot_workspaces:
+  - {foot: FR, center: [0.18, -0.13, -0.27], radius: 0.12}
+  - {foot: FL, center: [0.18, 0.13, -0.27], radius: 0.12}
+  - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
+  - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
+full_body:
+  pre_landing_knots: 12

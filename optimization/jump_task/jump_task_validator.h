@@ -1,0 +1,33 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "optimization/jump_task/jump_task.h"
+
+namespace caper::opt {
+
+/// The first inconsistency found in a task: where (a key path of the YAML schema, e.g.
+/// "schedule[1].knots", so that the loader can point at a line) and what.
+struct JumpTaskProblem {
+  std::string key;
+  std::string message;
+};
+
+/// Checks what the optimizations assume of a task: positive knots and durations with consistent
+/// bounds, total-time bounds reachable by the phase bounds, stance feet among `feet`, a schedule
+/// that starts on the ground and ends in flight, μ > 0, ordered force bounds, boxes of positive
+/// size, COM heights above the clearance, and (when foot workspaces are given) the start feet over
+/// the surface under the start COM and the landing feet over the surface under the target COM.
+std::optional<JumpTaskProblem> FindJumpTaskProblem(const JumpTask& task);
+
+/// Throws std::invalid_argument "<source>: <key>: <message>" on the first problem found.
+void ValidateJumpTask(const JumpTask& task);
+
+/// The index of the highest platform whose top face contains (x, y), or -1 for the ground.
+int SurfaceIndexAt(const JumpTask& task, double x, double y);
+
+/// The height of the terrain at (x, y): the top of SurfaceIndexAt's platform, or 0.
+double TerrainHeightAt(const JumpTask& task, double x, double y);
+
+}  // namespace caper::opt
