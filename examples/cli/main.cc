@@ -4,11 +4,13 @@
 #include <CLI/CLI.hpp>
 
 #include "examples/cli/model_command.h"
+#include "examples/cli/tasks_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"caper: contact-timing and trajectory optimization for 3D jumping"};
   app.require_subcommand(1);
   caper::cli::AddModelCommand(app);
+  caper::cli::AddTasksCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Error& e) {
