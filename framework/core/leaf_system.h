@@ -147,13 +147,7 @@ class LeafSystem : public System {
   void DeclarePeriodicDiscreteUpdateEvent(double period_s, double offset_s,
                                           void (S::*update)(const Context&, DiscreteValues*)
                                               const) {
-    LeafEvent e;
-    e.kind = LeafEvent::Kind::kDiscreteUpdate;
-    const S* self = static_cast<const S*>(this);
-    e.discrete_update = [self, update](const Context& c, DiscreteValues* x) {
-      (self->*update)(c, x);
-    };
-    DeclarePeriodicEvent(period_s, offset_s, std::move(e));
+    DeclarePeriodicEvent(period_s, offset_s, MakeDiscreteUpdate(update));
   }
   template <class S>
   void DeclarePeriodicUnrestrictedUpdateEvent(double period_s, double offset_s,
@@ -181,13 +175,7 @@ class LeafSystem : public System {
   template <class S>
   void DeclareInitializationDiscreteUpdateEvent(void (S::*update)(const Context&, DiscreteValues*)
                                                     const) {
-    LeafEvent e;
-    e.kind = LeafEvent::Kind::kDiscreteUpdate;
-    const S* self = static_cast<const S*>(this);
-    e.discrete_update = [self, update](const Context& c, DiscreteValues* x) {
-      (self->*update)(c, x);
-    };
-    initialization_events_.push_back(std::move(e));
+    initialization_events_.push_back(MakeDiscreteUpdate(update));
   }
   template <class S>
   void DeclareInitializationPublishEvent(void (S::*publish)(const Context&) const) {
@@ -206,6 +194,16 @@ class LeafSystem : public System {
                                   std::unique_ptr<AbstractValue> value) const override;
 
  private:
+  template <class S>
+  LeafEvent MakeDiscreteUpdate(void (S::*update)(const Context&, DiscreteValues*) const) {
+    LeafEvent e;
+    e.kind = LeafEvent::Kind::kDiscreteUpdate;
+    const S* self = static_cast<const S*>(this);
+    e.discrete_update = [self, update](const Context& c, DiscreteValues* x) {
+      (self->*update)(c, x);
+    };
+    return e;
+  }
   template <class S>
   LeafEvent MakePublish(void (S::*publish)(const Context&) const) {
     LeafEvent e;
