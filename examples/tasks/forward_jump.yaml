@@ -20,7 +20,6 @@ total_time: [0.6, 1.9]
 friction: 0.6
 normal_force: [5.0, 250.0]
 clearance: {body: 0.1, foot: 0.0}
-taylor_exponential: true  # eq. (3), as in the paper (Remark 1)
 # Foot workspaces of eq. (2c), body frame relative to the COM: the foot contact point under each
 # hip (A1 hips at x = +-0.1805 m, y = +-(0.047 + 0.0838) m) at the nominal COM height 0.27 m; the
 # 0.12 m radius covers the crouch (COM about 0.17 m above the feet) to a nearly extended leg.
