@@ -4,5 +4,8 @@ namespace caper::multibody {
 
 template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::VectorXd&,
                                             const Eigen::VectorXd&, const Eigen::VectorXd&);
+template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::VectorXd&,
+                                            const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                            const std::vector<Vector6<double>>&);
 
 }  // namespace caper::multibody

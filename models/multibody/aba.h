@@ -8,6 +8,9 @@
 //           u_i)
 //   pass 3: a_i = iXp a_p + c_i (a_0 = -g), qdd_i = D_i^-1 (u_i - U_i^T a_i), a_i += S_i qdd_i.
 // Joint damping and friction are not part of these dynamics. Also fills liMi, oMi, v, a_gf.
+// An overload takes per-body external forces (fext, body frames), subtracted from pA in pass 1.
+
+#include <vector>
 
 #include <Eigen/Cholesky>
 
@@ -16,9 +19,13 @@
 
 namespace caper::multibody {
 
+namespace internal {
+
+// The three passes; `fext` is null (no external forces) or has model.njoints entries.
 template <typename T>
-const VectorX<T>& Aba(const Model& model, DataTpl<T>& data, const InputVector<T>& q,
-                      const InputVector<T>& v, const InputVector<T>& tau) {
+const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>& q,
+                          const VectorX<T>& v, const VectorX<T>& tau,
+                          const std::vector<Vector6<T>>* fext) {
   for (int i = 1; i < model.njoints; ++i) {
     data.liMi[i] = JointPlacement(model, i, q);
     const int p = model.parent[i];
@@ -35,6 +42,7 @@ const VectorX<T>& Aba(const Model& model, DataTpl<T>& data, const InputVector<T>
     const SpatialInertiaTpl<T> inertia = model.inertia[i].template cast<T>();
     data.IA[i] = inertia.Matrix();
     data.pA[i] = CrossForce(data.v[i], inertia.Apply(data.v[i]));
+    if (fext != nullptr) data.pA[i] -= (*fext)[i];
   }
   for (int i = model.njoints - 1; i > 0; --i) {
     const int iv = model.idx_v[i];
@@ -85,7 +93,31 @@ const VectorX<T>& Aba(const Model& model, DataTpl<T>& data, const InputVector<T>
   return data.ddq;
 }
 
+}  // namespace internal
+
+template <typename T>
+const VectorX<T>& Aba(const Model& model, DataTpl<T>& data, const InputVector<T>& q,
+                      const InputVector<T>& v, const InputVector<T>& tau) {
+  return internal::AbaImpl<T>(model, data, q, v, tau, nullptr);
+}
+
+/// ABA with external forces: fext[i] (i = 1..njoints-1; entry 0, the world, is ignored) is the
+/// spatial force [force; moment about body i's origin] that the environment applies to body i,
+/// expressed in body i's frame. It enters pass 1 as pA_i -= fext_i, so that
+///   qdd = M^-1 (tau - C v - g + sum_i J_i^T fext_i)
+/// with J_i body i's Jacobian in its own frame (kLocal, at its origin). fext must have
+/// model.njoints entries (not checked in the hot path). No allocation for double.
+template <typename T>
+const VectorX<T>& Aba(const Model& model, DataTpl<T>& data, const InputVector<T>& q,
+                      const InputVector<T>& v, const InputVector<T>& tau,
+                      const std::vector<Vector6<T>>& fext) {
+  return internal::AbaImpl<T>(model, data, q, v, tau, &fext);
+}
+
 extern template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::VectorXd&,
                                                    const Eigen::VectorXd&, const Eigen::VectorXd&);
+extern template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::VectorXd&,
+                                                   const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                                   const std::vector<Vector6<double>>&);
 
 }  // namespace caper::multibody
