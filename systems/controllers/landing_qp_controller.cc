@@ -1,0 +1,251 @@
+#include "systems/controllers/landing_qp_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
+#include "framework/math/so3.h"
+#include "models/a1/a1_parameters.h"
+#include "models/a1/a1_srb_model.h"
+#include "models/multibody/center_of_mass.h"
+
+namespace caper {
+namespace {
+
+// Discrete state groups.
+constexpr int kTau = 0;
+constexpr int kGrf = 1;
+constexpr int kStatus = 2;  // [qp failures, contact mask of the last tick's forces (num_feet)]
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("LandingQpController: " + what);
+}
+
+bool NonNegative(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  return x.allFinite() && (x.array() >= 0.0).all();
+}
+
+void Validate(const LandingQpParameters& p) {
+  Require(p.mass > 0.0 && std::isfinite(p.mass), "mass must be positive");
+  Require(p.inertia.allFinite() &&
+              (p.inertia - p.inertia.transpose()).norm() <= 1e-9 * p.inertia.norm() &&
+              Eigen::LLT<Eigen::Matrix3d>(p.inertia).info() == Eigen::Success,
+          "inertia must be symmetric positive definite");
+  Require(p.gravity.allFinite(), "gravity must be finite");
+  Require(p.friction_coefficient > 0.0, "friction_coefficient must be positive");
+  Require(p.min_normal_force >= 0.0 && p.min_normal_force <= p.max_normal_force,
+          "need 0 <= min_normal_force <= max_normal_force");
+  Require(NonNegative(p.kp_position) && NonNegative(p.kd_position), "position gains must be >= 0");
+  Require(NonNegative(p.kp_orientation) && NonNegative(p.kd_orientation),
+          "orientation gains must be >= 0");
+  Require(NonNegative(p.wrench_weights), "wrench_weights must be >= 0");
+  Require(p.force_weight > 0.0 && std::isfinite(p.force_weight), "force_weight must be > 0");
+  Require(p.swing_kp >= 0.0 && p.swing_kd >= 0.0, "swing gains must be >= 0");
+  Require(p.qp_max_iterations >= 1, "qp_max_iterations must be >= 1");
+}
+
+Eigen::VectorXd SetpointVector(const LandingSetpoint& s) {
+  return Eigen::Vector4d(s.x, s.y, s.yaw, s.height);
+}
+
+}  // namespace
+
+LandingQpParameters::LandingQpParameters()
+    : mass(a1::MakeA1SrbModel(a1::A1SrbInertia::kCompositeStanding).mass()),
+      inertia(a1::MakeA1SrbModel(a1::A1SrbInertia::kCompositeStanding).inertia()) {
+  const a1::A1Parameters a1;
+  friction_coefficient = a1.friction_coefficient;
+  min_normal_force = a1.min_normal_force;
+  max_normal_force = a1.max_normal_force;
+  setpoint.height = a1.standing_height;
+}
+
+LandingQpController::LandingQpController(const multibody::Model& model,
+                                         const std::vector<std::string>& foot_frames,
+                                         const LandingQpParameters& parameters, double period)
+    : parameters_(parameters),
+      num_feet_(static_cast<int>(foot_frames.size())),
+      legs_(model, foot_frames),
+      data_(legs_.model()),
+      q_(Eigen::VectorXd::Zero(model.nq)),
+      arms_(foot_frames.size(), Eigen::Vector3d::Zero()),
+      forces_(Eigen::VectorXd::Zero(3 * static_cast<int>(foot_frames.size()))) {
+  set_name("landing_qp");
+  Validate(parameters_);
+  Require(legs_.layout().joint_position_offset == 7,
+          "the model needs a floating base (a free joint with a quaternion)");
+  contacts_.reserve(num_feet_);
+  opt::DenseQpSolver::Options options;
+  options.max_iterations = parameters_.qp_max_iterations;
+  for (int n = 1; n <= num_feet_; ++n) {
+    a_.push_back(Eigen::MatrixXd::Zero(6, 3 * n));
+    sa_.push_back(Eigen::MatrixXd::Zero(6, 3 * n));
+    opt::DenseQp qp;
+    qp.Resize(3 * n, 0, 4 * n);
+    const double mu = parameters_.friction_coefficient;
+    for (int i = 0; i < n; ++i) {
+      // ±f_x − μ f_z ≤ 0, ±f_y − μ f_z ≤ 0.
+      for (int axis = 0; axis < 2; ++axis) {
+        for (int sign = 0; sign < 2; ++sign) {
+          const int row = 4 * i + 2 * axis + sign;
+          qp.inequality_matrix(row, 3 * i + axis) = sign == 0 ? 1.0 : -1.0;
+          qp.inequality_matrix(row, 3 * i + 2) = -mu;
+        }
+      }
+      qp.lower[3 * i + 2] = parameters_.min_normal_force;
+      qp.upper[3 * i + 2] = parameters_.max_normal_force;
+    }
+    qps_.push_back(std::move(qp));
+    solvers_.emplace_back(3 * n, 0, 4 * n, options);
+    opt::DenseQpSolution solution;
+    solution.x = Eigen::VectorXd::Zero(3 * n);
+    solution.inequality_multipliers = Eigen::VectorXd::Zero(4 * n);
+    solution.bound_multipliers = Eigen::VectorXd::Zero(3 * n);
+    solution.equality_multipliers = Eigen::VectorXd::Zero(0);
+    solutions_.push_back(std::move(solution));
+  }
+  const int nj = legs_.num_joints();
+  DeclareVectorInputPort("state", legs_.layout().state_size());
+  DeclareVectorInputPort("contact", num_feet_);
+  DeclareVectorInputPort("q_des", nj);
+  DeclareDiscreteState(nj);
+  DeclareDiscreteState(3 * num_feet_);
+  DeclareDiscreteState(1 + num_feet_);
+  DeclareNumericParameter(SetpointVector(parameters_.setpoint));
+  const int groups[] = {kTau, kGrf};
+  const char* names[] = {"tau", "grf"};
+  const int sizes[] = {nj, 3 * num_feet_};
+  for (int k = 0; k < 2; ++k) {
+    const int group = groups[k];
+    DeclareVectorOutputPort(names[k], sizes[k],
+                            [group](const Context& c, Eigen::VectorXd* y) {
+                              *y = c.as_leaf().get_discrete_state(group);
+                            },
+                            {DependencyTicket::DiscreteState()});
+  }
+  DeclareVectorOutputPort("qp_failures", 1,
+                          [](const Context& c, Eigen::VectorXd* y) {
+                            (*y)[0] = c.as_leaf().get_discrete_state(kStatus)[0];
+                          },
+                          {DependencyTicket::DiscreteState()});
+  DeclarePeriodicDiscreteUpdateEvent(period, 0.0, &LandingQpController::Update);
+}
+
+LandingSetpoint LandingQpController::GetSetpoint(const Context& context) const {
+  const Eigen::VectorXd& s = context.as_leaf().get_numeric_parameter(0);
+  return {s[0], s[1], s[2], s[3]};
+}
+
+void LandingQpController::SetSetpoint(Context* context, const LandingSetpoint& setpoint) const {
+  context->as_leaf().get_mutable_numeric_parameter(0) = SetpointVector(setpoint);
+}
+
+bool LandingQpController::SolveForces(int n, const Eigen::Matrix<double, 6, 1>& wrench) const {
+  Eigen::MatrixXd& a = a_[n - 1];
+  Eigen::MatrixXd& sa = sa_[n - 1];
+  opt::DenseQp& qp = qps_[n - 1];
+  for (int k = 0; k < n; ++k) {
+    a.block<3, 3>(0, 3 * k).setIdentity();
+    a.block<3, 3>(3, 3 * k) = math::Hat(arms_[contacts_[k]]);
+  }
+  sa = parameters_.wrench_weights.asDiagonal() * a;
+  // ½ fᵀ H f + gᵀ f with H = Aᵀ S A + α I, g = −Aᵀ S b (the cost above, halved).
+  qp.hessian.noalias() = a.transpose().lazyProduct(sa);
+  qp.hessian.diagonal().array() += parameters_.force_weight;
+  qp.gradient.noalias() = -sa.transpose().lazyProduct(wrench);
+  opt::DenseQpSolution& solution = solutions_[n - 1];
+  const opt::QpStatus status = solvers_[n - 1].Solve(qp, solution);
+  if (status != opt::QpStatus::kOptimal || !solution.x.allFinite()) {
+    solvers_[n - 1].ResetWarmStart();
+    return false;
+  }
+  forces_.head(3 * n) = solution.x;
+  return true;
+}
+
+void LandingQpController::Update(const Context& context, DiscreteValues* next) const {
+  const LandingQpParameters& p = parameters_;
+  const JointStateLayout& layout = legs_.layout();
+  const int nq = layout.num_positions, nj = layout.num_joints;
+  const Eigen::VectorXd& state = get_input_port(0).EvalVector(context);
+  const Eigen::VectorXd& contact = get_input_port(1).EvalVector(context);
+  const Eigen::VectorXd& q_des = get_input_port(2).EvalVector(context);
+  const Eigen::VectorXd& setpoint = context.as_leaf().get_numeric_parameter(0);
+  q_ = state.head(nq);
+  const auto q_j = state.segment(layout.joint_position_offset, nj);
+  const auto qd_j = state.segment(nq + layout.joint_velocity_offset, nj);
+
+  // Trunk state (world): position, rotation, velocity; body-frame angular velocity.
+  const Eigen::Vector3d position = q_.head<3>();
+  const Eigen::Matrix3d rotation = math::QuaternionToRotation(q_.segment<4>(3));
+  const Eigen::Vector3d velocity = rotation * state.segment<3>(nq);
+  const Eigen::Vector3d omega_body = state.segment<3>(nq + 3);
+
+  // Desired wrench b.
+  const Eigen::Vector3d position_des(setpoint[0], setpoint[1], setpoint[3]);
+  const Eigen::Matrix3d rotation_des =
+      Eigen::AngleAxisd(setpoint[2], Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d acceleration_des =
+      p.kp_position.cwiseProduct(position_des - position) - p.kd_position.cwiseProduct(velocity);
+  const Eigen::Vector3d rotation_error = math::RotationError(rotation, rotation_des);
+  const Eigen::Vector3d angular_acceleration_des =
+      rotation *
+      (p.kp_orientation.cwiseProduct(rotation_error) - p.kd_orientation.cwiseProduct(omega_body));
+  const Eigen::Matrix3d inertia_world = rotation * p.inertia * rotation.transpose();
+  Eigen::Matrix<double, 6, 1> wrench;
+  wrench.head<3>() = p.mass * (acceleration_des - p.gravity);
+  wrench.tail<3>() = inertia_world * angular_acceleration_des;
+
+  // Kinematics: legs (base frame), COM and foot positions (world).
+  legs_.Update(q_);
+  const Eigen::Vector3d com = multibody::CenterOfMass(legs_.model(), data_, q_);
+  contacts_.clear();
+  for (int i = 0; i < num_feet_; ++i) {
+    arms_[i] = position + rotation * (legs_.hip_position(i) + legs_.foot_position(i)) - com;
+    if (contact[i] > 0.5) contacts_.push_back(i);
+  }
+  const int n = static_cast<int>(contacts_.size());
+
+  Eigen::VectorXd& status = (*next)[kStatus];
+  Eigen::VectorXd& grf = (*next)[kGrf];
+  if (n > 0 && !SolveForces(n, wrench)) {
+    status[0] += 1.0;
+    bool same_set = true;
+    for (int i = 0; i < num_feet_; ++i) {
+      same_set = same_set && (status[1 + i] > 0.5) == (contact[i] > 0.5);
+    }
+    for (int k = 0; k < n; ++k) {
+      const int i = contacts_[k];
+      if (same_set) {
+        forces_.segment<3>(3 * k) = grf.segment<3>(3 * i);  // the last tick's forces
+      } else {
+        const double share =
+            std::clamp(p.mass * p.gravity.norm() / n, p.min_normal_force, p.max_normal_force);
+        forces_.segment<3>(3 * k) = Eigen::Vector3d(0.0, 0.0, share);
+      }
+    }
+  }
+  grf.setZero();
+  for (int k = 0; k < n; ++k) grf.segment<3>(3 * contacts_[k]) = forces_.segment<3>(3 * k);
+  for (int i = 0; i < num_feet_; ++i) status[1 + i] = contact[i] > 0.5 ? 1.0 : 0.0;
+
+  // Torques: −J_legᵀ Rᵀ f on stance legs, joint PD elsewhere.
+  Eigen::VectorXd& tau = (*next)[kTau];
+  for (int j = 0; j < nj; ++j) {
+    const int leg = legs_.leg_of_joint(j);
+    if (leg >= 0 && contact[leg] > 0.5) continue;
+    tau[j] = p.swing_kp * (q_des[j] - q_j[j]) - p.swing_kd * qd_j[j];
+  }
+  for (const int i : contacts_) {
+    const Eigen::Vector3d force_base = rotation.transpose() * grf.segment<3>(3 * i);
+    const Eigen::Matrix3Xd& jacobian = legs_.jacobian(i);
+    const std::vector<int>& joints = legs_.leg_joints(i);
+    for (int k = 0; k < static_cast<int>(joints.size()); ++k) {
+      tau[joints[k]] = -jacobian.col(k).dot(force_base);
+    }
+  }
+}
+
+}  // namespace caper
