@@ -20,7 +20,8 @@ std::unique_ptr<Diagram> BuildMassSpringDamperDiagram(const MassSpringDamperSetu
       std::make_unique<DiscretePdController>(s.inner_period, s.inner_kp, s.inner_kd, s.setpoint));
   auto* zero = builder.AddNamedSystem(
       "zero_feedforward", std::make_unique<ConstantVectorSource>(Eigen::VectorXd::Zero(1)));
-  auto* log = builder.AddNamedSystem("log", std::make_unique<VectorLogSink>(2, s.log_period));
+  auto* log = builder.AddNamedSystem(
+      "log", std::make_unique<VectorLogSink>(2, s.log_period, s.log_reserve));
   builder.Connect(plant->GetOutputPort("state"), outer->GetInputPort("state"));
   builder.Connect(plant->GetOutputPort("state"), inner->GetInputPort("state"));
   builder.Connect(zero->GetOutputPort("y"), outer->GetInputPort("feedforward"));

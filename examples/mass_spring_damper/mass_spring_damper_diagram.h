@@ -16,6 +16,7 @@ struct MassSpringDamperSetup {
   double outer_period = 1e-3, outer_kp = 40.0, outer_kd = 2.0;
   double inner_period = 1e-4, inner_kp = 60.0, inner_kd = 4.0;
   double log_period = 1e-3;
+  int log_reserve = 4000;  // samples preallocated, so logging does not allocate
 };
 
 /// Subsystem names in the built diagram: "plant", "outer_pd", "inner_pd", "zero_feedforward",

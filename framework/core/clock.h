@@ -1,7 +1,7 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
+#include <string_view>
 
 namespace caper {
 
@@ -11,7 +11,7 @@ using TimeNs = int64_t;
 
 /// Converts seconds to nanoseconds. Throws std::invalid_argument naming `what` if `seconds` is not
 /// a whole number of nanoseconds (to 1e-3 ns), is negative, or is too large.
-TimeNs SecondsToNanoseconds(double seconds, const std::string& what);
+TimeNs SecondsToNanoseconds(double seconds, std::string_view what);
 
 /// The double nearest to `ns` nanoseconds, in seconds.
 inline double NanosecondsToSeconds(TimeNs ns) { return static_cast<double>(ns) / 1e9; }

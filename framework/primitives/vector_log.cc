@@ -1,11 +1,24 @@
 #include "framework/primitives/vector_log.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
 namespace caper {
 
+VectorLog::VectorLog(const VectorLog& other) : size_(other.size_) { *this = other; }
+
+VectorLog& VectorLog::operator=(const VectorLog& other) {
+  if (this == &other) return *this;
+  size_ = other.size_;
+  Reserve(other.reserved_);
+  times_ = other.times_;
+  data_ = other.data_;
+  return *this;
+}
+
 void VectorLog::Reserve(int samples) {
+  reserved_ = std::max(reserved_, samples);
   times_.reserve(samples);
   data_.reserve(static_cast<size_t>(samples) * size_);
 }

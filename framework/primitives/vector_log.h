@@ -10,6 +10,12 @@ namespace caper {
 class VectorLog {
  public:
   explicit VectorLog(int size = 0) : size_(size) {}
+  // Copies keep the reserved room (a std::vector copy would not): contexts hold copies of the
+  // log their sink declared.
+  VectorLog(const VectorLog& other);
+  VectorLog& operator=(const VectorLog& other);
+  VectorLog(VectorLog&&) = default;
+  VectorLog& operator=(VectorLog&&) = default;
 
   int size() const { return size_; }
   int num_samples() const { return static_cast<int>(times_.size()); }
@@ -37,6 +43,7 @@ class VectorLog {
 
  private:
   int size_;
+  int reserved_ = 0;
   std::vector<double> times_;
   std::vector<double> data_;
 };
