@@ -10,6 +10,7 @@
 #include "models/a1/a1_parameters.h"
 #include "models/a1/a1_srb_model.h"
 #include "models/multibody/center_of_mass.h"
+#include "models/multibody/rnea.h"
 
 namespace caper {
 namespace {
@@ -231,8 +232,10 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
   for (int k = 0; k < n; ++k) grf.segment<3>(3 * contacts_[k]) = forces_.segment<3>(3 * k);
   for (int i = 0; i < num_feet_; ++i) status[1 + i] = contact[i] > 0.5 ? 1.0 : 0.0;
 
-  // Torques: −J_legᵀ Rᵀ f on stance legs, joint PD elsewhere.
+  // Torques: −J_legᵀ Rᵀ f + G_leg on stance legs, joint PD elsewhere.
   Eigen::VectorXd& tau = (*next)[kTau];
+  const Eigen::VectorXd& gravity_torques =
+      multibody::ComputeGeneralizedGravity(legs_.model(), data_, q_);
   for (int j = 0; j < nj; ++j) {
     const int leg = legs_.leg_of_joint(j);
     if (leg >= 0 && contact[leg] > 0.5) continue;
@@ -244,6 +247,9 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
     const std::vector<int>& joints = legs_.leg_joints(i);
     for (int k = 0; k < static_cast<int>(joints.size()); ++k) {
       tau[joints[k]] = -jacobian.col(k).dot(force_base);
+      if (p.leg_gravity_compensation) {
+        tau[joints[k]] += gravity_torques[layout.joint_velocity_offset + joints[k]];
+      }
     }
   }
 }

@@ -41,10 +41,12 @@ struct LandingQpParameters {
   Eigen::Vector3d kd_orientation{30.0, 30.0, 20.0};   ///< 1/s, body axes
   /// S: weights of the wrench residual [force (3); moment (3)].
   Eigen::Matrix<double, 6, 1> wrench_weights =
-      (Eigen::Matrix<double, 6, 1>() << 1.0, 1.0, 1.0, 20.0, 20.0, 10.0).finished();
+      (Eigen::Matrix<double, 6, 1>() << 1.0, 1.0, 1.0, 250.0, 250.0, 100.0).finished();
   double force_weight = 1e-4;  ///< α (W = I): ‖f‖² regularization, 1/N² relative to S
   double swing_kp = 40.0;      ///< N·m/rad, joint PD of the swing legs (and non-leg joints)
   double swing_kd = 1.0;       ///< N·m·s/rad
+  /// Add the legs' own gravity torques G_leg(q) to the stance torques (see the class comment).
+  bool leg_gravity_compensation = true;
   int qp_max_iterations = 100;
   LandingSetpoint setpoint;  ///< the default setpoint of a new context
 };
@@ -62,8 +64,11 @@ struct LandingQpParameters {
 ///   ω̇_des = R (K_R ⊙ e_R − K_ω ⊙ ω_b),  e_R = Log(Rᵀ R_des)   (body axes; safe at any attitude),
 ///   I_world = R I_b Rᵀ,  R_des = Rz(yaw),  p_des = (x, y, height).
 /// (g is the gravity vector, (0, 0, −9.81): −g points up.) The ground is taken flat (normal +z).
-/// Joint torques: a stance leg gets τ_leg = −J_legᵀ Rᵀ f_i (J_leg of LegKinematics: the foot
-/// relative to its hip in the base frame); a swing leg gets zero force and is PD-held at the
+/// Joint torques: a stance leg gets τ_leg = −J_legᵀ Rᵀ f_i + G_leg(q) (J_leg of LegKinematics:
+/// the foot relative to its hip in the base frame; G_leg the leg's rows of the model's
+/// generalized gravity, from static equilibrium τ = G_j − J_jᵀ f of the joint rows: without it
+/// the legs' own weight, 60 % of the A1's, is pushed into the trunk and it settles high); a swing
+/// leg gets zero force and is PD-held at the
 /// `q_des` posture, τ = k_p (q_des − q) − k_d q̇, as are joints on no leg. No foot in contact:
 /// every leg is PD-held. Any subset of feet works.
 ///

@@ -14,6 +14,7 @@
 #include "framework/simulator/simulator.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/center_of_mass.h"
+#include "models/multibody/rnea.h"
 #include "models/multibody/urdf_parser.h"
 
 namespace caper {
@@ -108,7 +109,12 @@ TEST_F(LandingQpTest, AtTheSetpointTheFeetCarryTheWeightWithNoMoment) {
   EXPECT_LT(w.head<2>().norm(), 1e-3);
   EXPECT_LT(w.tail<3>().norm(), 1e-3);
   EXPECT_EQ(run.failures, 0.0);
-  // Stance torques τ = −Jᵀ Rᵀ f (R = I here), with the closed-form planar leg Jacobian.
+  // Stance torques τ = −Jᵀ Rᵀ f + G (R = I here), with the closed-form planar leg Jacobian and
+  // the legs' gravity torques G from RNEA.
+  multibody::Data data(model_);
+  const Eigen::VectorXd q = state.head(19);
+  const Eigen::VectorXd gravity = multibody::ComputeGeneralizedGravity(model_, data, q).tail(12);
+  EXPECT_GT(gravity.norm(), 0.5);  // the legs' weight matters
   const double l = 0.2, t = 0.9, c = -1.8;
   for (int leg = 0; leg < 4; ++leg) {
     Eigen::Matrix3d jacobian;
@@ -118,7 +124,8 @@ TEST_F(LandingQpTest, AtTheSetpointTheFeetCarryTheWeightWithNoMoment) {
     jacobian.col(1) << -l * std::cos(t) - l * std::cos(t + c), 0,
         l * std::sin(t) + l * std::sin(t + c);
     jacobian.col(2) << -l * std::cos(t + c), 0, l * std::sin(t + c);
-    const Eigen::Vector3d expected = -jacobian.transpose() * run.grf.segment<3>(3 * leg);
+    const Eigen::Vector3d expected =
+        -jacobian.transpose() * run.grf.segment<3>(3 * leg) + gravity.segment<3>(3 * leg);
     EXPECT_TRUE(run.tau.segment<3>(3 * leg).isApprox(expected, 1e-10)) << "leg " << leg;
   }
 }
