@@ -60,6 +60,7 @@ DerivativeData::DerivativeData(const Model& model)
       Minv(Eigen::MatrixXd::Zero(model.nv, model.nv)),
       ddq(Eigen::VectorXd::Zero(model.nv)),
       data(model),
+      workspace(model),
       ad_data(model),
       ad_q(model.nq),
       ad_v(model.nv),
@@ -68,6 +69,23 @@ DerivativeData::DerivativeData(const Model& model)
 
 void ComputeRneaDerivatives(const Model& model, DerivativeData& dd, const Eigen::VectorXd& q,
                             const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
+  ComputeRneaDerivativesAnalytic(model, dd.workspace, q, v, a, dd.dtau_dq, dd.dtau_dv);
+}
+
+void ComputeAbaDerivatives(const Model& model, DerivativeData& dd, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& v, const Eigen::VectorXd& tau) {
+  dd.ddq = Aba(model, dd.data, q, v, tau);
+  ComputeRneaDerivativesAnalytic(model, dd.workspace, q, v, dd.ddq, dd.dtau_dq, dd.dtau_dv);
+  dd.llt.compute(dd.workspace.M);
+  dd.Minv.setIdentity();
+  dd.llt.solveInPlace(dd.Minv);
+  dd.ddq_dq.noalias() = -dd.Minv * dd.dtau_dq;
+  dd.ddq_dv.noalias() = -dd.Minv * dd.dtau_dv;
+}
+
+void ComputeRneaDerivativesAutoDiff(const Model& model, DerivativeData& dd,
+                                    const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                    const Eigen::VectorXd& a) {
   const int nv = model.nv;
   for (int i = 0; i < nv; ++i) dd.ad_a[i] = ADScalar(a[i], Derivative::Zero());
   for (int first = 0; first < 2 * nv; first += DerivativeData::kChunk) {
@@ -83,10 +101,10 @@ void ComputeRneaDerivatives(const Model& model, DerivativeData& dd, const Eigen:
   }
 }
 
-void ComputeAbaDerivatives(const Model& model, DerivativeData& dd, const Eigen::VectorXd& q,
-                           const Eigen::VectorXd& v, const Eigen::VectorXd& tau) {
+void ComputeAbaDerivativesAutoDiff(const Model& model, DerivativeData& dd, const Eigen::VectorXd& q,
+                                   const Eigen::VectorXd& v, const Eigen::VectorXd& tau) {
   dd.ddq = Aba(model, dd.data, q, v, tau);
-  ComputeRneaDerivatives(model, dd, q, v, dd.ddq);
+  ComputeRneaDerivativesAutoDiff(model, dd, q, v, dd.ddq);
   dd.llt.compute(Crba(model, dd.data, q));
   dd.Minv.setIdentity();
   dd.llt.solveInPlace(dd.Minv);
