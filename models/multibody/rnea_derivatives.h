@@ -16,8 +16,8 @@
 // part that does not move with it. Every world quantity x of that subtree splits into
 //   ∂x/∂δ_j = (J_j acting on x) + (the non-rigid part),
 // with the non-rigid parts (Carpentier & Mansard's dv/dq and da/dq columns)
-//   ov: dVdq_j = ov_p(J) x J_j,   oa: dAdq_j + dVdq_j x ov_i,   dAdq_j = oa_p x J_j + ov_p x
-//   dVdq_j,
+//   ov: dVdq_j = ov_p(J) x J_j,   oa: dAdq_j + dVdq_j x ov_i,
+//   dAdq_j = oa_p x J_j + ov_p x dVdq_j,
 // and oI has none. The rigid parts cancel in J_k^T F_k whenever both J_k and F_k move (k in the
 // subtree of J). Summed over a subtree, the non-rigid part of ∂F is Y dAdq_j + D dVdq_j with the
 // composite inertia Y = sum oI and the composite "inertia variation"
