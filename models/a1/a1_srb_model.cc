@@ -1,10 +1,36 @@
 #include "models/a1/a1_srb_model.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "models/a1/a1_parameters.h"
+#include "models/multibody/composite_inertia.h"
+#include "models/multibody/configuration.h"
+#include "models/multibody/urdf_parser.h"
 
 namespace caper::a1 {
+namespace {
+
+// The floating-base multibody A1, parsed once (a function-local static: thread-safe).
+const multibody::Model& A1Model() {
+  static const multibody::Model model = multibody::ModelFromUrdfFile(A1UrdfPath());
+  return model;
+}
+
+multibody::CompositeInertia CompositeAt(const std::array<double, 3>& leg_pose) {
+  const multibody::Model& model = A1Model();
+  const A1Parameters params;
+  Eigen::VectorXd q = multibody::Neutral(model);
+  const std::array<std::string, A1Parameters::kNumJoints> names = params.JointNames();
+  const Eigen::Matrix<double, A1Parameters::kNumJoints, 1> angles = params.AllLegs(leg_pose);
+  for (int k = 0; k < A1Parameters::kNumJoints; ++k) {
+    q[model.idx_q[model.JointIndex(names[k])]] = angles[k];
+  }
+  multibody::Data data(model);
+  return multibody::CompositeRigidBodyInertia(model, data, q);
+}
+
+}  // namespace
 
 Eigen::Matrix3d A1TrunkInertia() {
   Eigen::Matrix3d inertia;
@@ -14,19 +40,21 @@ Eigen::Matrix3d A1TrunkInertia() {
   return inertia;
 }
 
+Eigen::Matrix3d A1CompositeInertia(const std::array<double, 3>& leg_pose) {
+  return CompositeAt(leg_pose).inertia_about_com;
+}
+
+Eigen::Vector3d A1CompositeCom(const std::array<double, 3>& leg_pose) {
+  return CompositeAt(leg_pose).com;
+}
+
 Eigen::Matrix3d A1CompositeInertiaCrouch() {
-  Eigen::Matrix3d inertia;
-  inertia << 0.11091, -0.00014085, -0.0065781,  //
-      -0.00014085, 0.36140, -8.4075e-05,        //
-      -0.0065781, -8.4075e-05, 0.42241;
+  static const Eigen::Matrix3d inertia = A1CompositeInertia(A1Parameters{}.crouch_leg_pose);
   return inertia;
 }
 
 Eigen::Matrix3d A1CompositeInertiaStanding() {
-  Eigen::Matrix3d inertia;
-  inertia << 0.14080, -0.00011378, -0.010240,  //
-      -0.00011378, 0.38099, -0.00017810,       //
-      -0.010240, -0.00017810, 0.41210;
+  static const Eigen::Matrix3d inertia = A1CompositeInertia(A1Parameters{}.standing_leg_pose);
   return inertia;
 }
 

@@ -73,6 +73,31 @@ Eigen::Matrix3d CompositeInertia(const std::array<double, 3>& leg_pose) {
   return total;
 }
 
+TEST(A1SrbModelTest, CompositeInertiaMatchesThePublishedConstants) {
+  // The values this project documented before they were computed from the multibody model
+  // (five significant digits); the crouch one is MakeA1SrbModel's default.
+  Eigen::Matrix3d crouch, standing;
+  crouch << 0.11091, -0.00014085, -0.0065781,  //
+      -0.00014085, 0.36140, -8.4075e-05,       //
+      -0.0065781, -8.4075e-05, 0.42241;
+  standing << 0.14080, -0.00011378, -0.010240,  //
+      -0.00011378, 0.38099, -0.00017810,        //
+      -0.010240, -0.00017810, 0.41210;
+  EXPECT_LT((A1CompositeInertiaCrouch() - crouch).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_LT((A1CompositeInertiaStanding() - standing).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_TRUE(MakeA1SrbModel().inertia().isApprox(A1CompositeInertiaCrouch()));
+  EXPECT_EQ(MakeA1SrbModel().mass(), A1Parameters{}.total_mass);
+  // The general entry point at the crouch pose. The COM lies within a few cm of the trunk's
+  // origin; in trunk axes the crouch's folded legs sit higher than the standing ones, and so does
+  // the COM.
+  const A1Parameters params;
+  EXPECT_TRUE(A1CompositeInertia(params.crouch_leg_pose).isApprox(A1CompositeInertiaCrouch()));
+  const Eigen::Vector3d com_crouch = A1CompositeCom(params.crouch_leg_pose);
+  const Eigen::Vector3d com_standing = A1CompositeCom(params.standing_leg_pose);
+  EXPECT_LT(com_crouch.norm(), 0.05);
+  EXPECT_LT(com_standing.z(), com_crouch.z());
+}
+
 TEST(A1SrbModelTest, CompositeConstantsMatchTheUrdf) {
   const A1Parameters params;
   const Eigen::Matrix3d crouch = CompositeInertia(params.crouch_leg_pose);
