@@ -1,0 +1,348 @@
+#include "systems/plant/multibody_plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "models/contact/contact_law.h"
+#include "models/multibody/aba.h"
+#include "models/multibody/kinematics.h"
+
+namespace caper {
+
+namespace {
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return !suffix.empty() && text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+constexpr int kTauPort = 0;
+
+}  // namespace
+
+void MultibodyPlantConfig::Validate() const {
+  contact.Validate();
+  if (!(joint_friction_regularization > 0) || !std::isfinite(joint_friction_regularization)) {
+    throw std::invalid_argument(
+        "MultibodyPlantConfig: joint_friction_regularization must be positive and finite, not " +
+        std::to_string(joint_friction_regularization));
+  }
+  if (!(quaternion_stabilization >= 0) || !std::isfinite(quaternion_stabilization)) {
+    throw std::invalid_argument(
+        "MultibodyPlantConfig: quaternion_stabilization must be >= 0 and finite, not " +
+        std::to_string(quaternion_stabilization));
+  }
+  if (speed_dependent_limits) actuator.TorqueRangeAt(0.0);  // throws on invalid numbers
+}
+
+MultibodyPlant::MultibodyPlant(multibody::Model model, contact::Terrain terrain,
+                               MultibodyPlantConfig config)
+    : model_(std::move(model)),
+      terrain_(std::move(terrain)),
+      default_config_(std::move(config)),
+      data_(model_) {
+  set_name("plant");
+  default_config_.Validate();
+  for (int i = 1; i < model_.njoints; ++i) {
+    if (model_.joint_type[i] == multibody::JointType::kFree) {
+      if (i != 1 || model_.idx_v[i] != 0) {
+        throw std::invalid_argument("MultibodyPlant: the free joint '" + model_.joint_name[i] +
+                                    "' must be the root joint");
+      }
+      free_joint_ = i;
+    }
+  }
+  first_actuated_v_ = free_joint_ > 0 ? 6 : 0;
+  num_actuators_ = model_.nv - first_actuated_v_;
+  FindContactPoints(default_config_.contact_points);
+
+  q_ = Eigen::VectorXd::Zero(model_.nq);
+  v_ = Eigen::VectorXd::Zero(model_.nv);
+  tau_full_ = Eigen::VectorXd::Zero(model_.nv);
+  fext_.assign(model_.njoints, multibody::Vector6<double>::Zero());
+  results_ = MakeResults();
+
+  DeclareVectorInputPort("tau", num_actuators_);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(model_.nq + model_.nv);
+  if (free_joint_ > 0) x0[model_.idx_q[free_joint_] + 6] = 1.0;  // w = 1
+  DeclareContinuousState(x0);
+  DeclareAbstractParameter(default_config_);
+
+  const Prerequisites from_state{DependencyTicket::ContinuousState(),
+                                 DependencyTicket::Parameters()};
+  DeclareVectorOutputPort("state", model_.nq + model_.nv, &MultibodyPlant::CalcState,
+                          {DependencyTicket::ContinuousState()});
+  DeclareVectorOutputPort("contact_forces", 3 * num_feet_, &MultibodyPlant::CalcContactForces,
+                          from_state);
+  DeclareVectorOutputPort("body_contact", 1, &MultibodyPlant::CalcBodyContact, from_state);
+  contact_results_port_ =
+      DeclareAbstractOutputPort("contact_results", MakeResults(),
+                                &MultibodyPlant::CalcContactResultsOutput, from_state)
+          .get_index();
+  DeclareTimeDerivativesPrerequisites({DependencyTicket::ContinuousState(),
+                                       DependencyTicket::Input(kTauPort),
+                                       DependencyTicket::Parameters()});
+}
+
+void MultibodyPlant::FindContactPoints(const ContactPointSelection& selection) {
+  contact_points_.clear();
+  num_feet_ = 0;
+  // Feet first (in the model's collision order), so that foot k is contact point k.
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool feet = pass == 0;
+    if (feet ? !selection.feet : !selection.knees) continue;
+    const std::string& suffix = feet ? selection.foot_suffix : selection.knee_suffix;
+    for (const multibody::CollisionGeometry& g : model_.collisions) {
+      if (!EndsWith(g.link, suffix) && !EndsWith(g.name, suffix)) continue;
+      if (g.type != multibody::GeometryType::kSphere) {
+        // A foot link may carry other shapes only if it also has a sphere; a named one must be
+        // a sphere.
+        if (EndsWith(g.name, suffix)) {
+          throw std::invalid_argument("MultibodyPlant: collision '" + g.name + "' of link '" +
+                                      g.link + "' is not a sphere");
+        }
+        continue;
+      }
+      if (g.body == 0) continue;  // welded to the world: never moves
+      PlantContactPoint point;
+      point.kind = feet ? PlantContactPoint::Kind::kFoot : PlantContactPoint::Kind::kKnee;
+      point.name = g.name.empty() ? g.link : g.name;
+      point.body = g.body;
+      point.position = g.placement.translation();
+      point.radius = g.radius;
+      if (feet) point.foot = num_feet_++;
+      contact_points_.push_back(std::move(point));
+    }
+  }
+  if (selection.trunk_corners && model_.njoints > 1) {
+    const int root = 1;
+    for (const multibody::CollisionGeometry& g : model_.collisions) {
+      if (g.body != root || g.type != multibody::GeometryType::kBox) continue;
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d sign((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0,
+                                   (corner & 4) ? 1.0 : -1.0);
+        PlantContactPoint point;
+        point.kind = PlantContactPoint::Kind::kTrunkCorner;
+        point.name = (g.name.empty() ? g.link : g.name) + "_corner" + std::to_string(corner);
+        point.body = root;
+        point.position = g.placement.ActPoint(0.5 * g.size.cwiseProduct(sign));
+        contact_points_.push_back(std::move(point));
+      }
+    }
+  }
+}
+
+PlantContactResults MultibodyPlant::MakeResults() const {
+  const std::size_t n = contact_points_.size();
+  PlantContactResults results;
+  results.point.assign(n, Eigen::Vector3d::Zero());
+  results.velocity.assign(n, Eigen::Vector3d::Zero());
+  results.signed_distance.assign(n, 0.0);
+  results.normal.assign(n, Eigen::Vector3d::UnitZ());
+  results.force.assign(n, Eigen::Vector3d::Zero());
+  return results;
+}
+
+std::vector<std::string> MultibodyPlant::foot_names() const {
+  std::vector<std::string> names;
+  for (const PlantContactPoint& p : contact_points_) {
+    if (p.foot >= 0) names.push_back(p.name);
+  }
+  return names;
+}
+
+JointStateLayout MultibodyPlant::joint_state_layout() const {
+  JointStateLayout layout;
+  layout.num_positions = model_.nq;
+  layout.num_velocities = model_.nv;
+  layout.num_joints = num_actuators_;
+  layout.joint_position_offset = free_joint_ > 0 ? 7 : 0;
+  layout.joint_velocity_offset = first_actuated_v_;
+  return layout;
+}
+
+const MultibodyPlantConfig& MultibodyPlant::GetConfig(const Context& context) const {
+  return context.as_leaf().get_abstract_parameter<MultibodyPlantConfig>(0);
+}
+
+MultibodyPlantConfig& MultibodyPlant::GetMutableConfig(Context* context) const {
+  return context->as_leaf().get_mutable_abstract_parameter<MultibodyPlantConfig>(0);
+}
+
+void MultibodyPlant::SetDefaultState(Context* context, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& v) const {
+  if (q.size() != model_.nq || v.size() != model_.nv) {
+    throw std::invalid_argument("MultibodyPlant::SetDefaultState: q and v must have " +
+                                std::to_string(model_.nq) + " and " + std::to_string(model_.nv) +
+                                " entries, not " + std::to_string(q.size()) + " and " +
+                                std::to_string(v.size()));
+  }
+  if (!q.allFinite() || !v.allFinite()) {
+    throw std::invalid_argument("MultibodyPlant::SetDefaultState: q and v must be finite");
+  }
+  Eigen::VectorXd x(model_.nq + model_.nv);
+  x << q, v;
+  if (free_joint_ > 0) {
+    auto quat = x.segment<4>(model_.idx_q[free_joint_] + 3);
+    const double norm = quat.norm();
+    if (!(norm > 0)) {
+      throw std::invalid_argument("MultibodyPlant::SetDefaultState: zero quaternion");
+    }
+    quat /= norm;
+  }
+  context->as_leaf().SetContinuousState(x);
+}
+
+void MultibodyPlant::NormalizedConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  q_ = q;
+  if (free_joint_ > 0) {
+    auto quat = q_.segment<4>(model_.idx_q[free_joint_] + 3);
+    quat /= quat.norm();
+  }
+}
+
+void MultibodyPlant::CalcContactResults(const MultibodyPlantConfig& config,
+                                        const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                        PlantContactResults* results) const {
+  multibody::ForwardKinematics(model_, data_, q, v);
+  results->body_contact = false;
+  for (std::size_t k = 0; k < contact_points_.size(); ++k) {
+    const PlantContactPoint& cp = contact_points_[k];
+    const multibody::SE3& pose = data_.oMi[cp.body];
+    const Eigen::Vector3d center = pose.ActPoint(cp.position);
+    const contact::TerrainDistance d = cp.radius > 0
+                                           ? terrain_.SignedDistanceToSphere(center, cp.radius)
+                                           : terrain_.SignedDistance(center);
+    // The deepest point of the sphere, in the body frame, and its velocity.
+    const Eigen::Vector3d arm = cp.position - cp.radius * (pose.rotation().transpose() * d.normal);
+    const multibody::Vector6<double>& twist = data_.v[cp.body];
+    const Eigen::Vector3d velocity_body = twist.head<3>() + twist.tail<3>().cross(arm);
+    results->point[k] = pose.ActPoint(arm);
+    results->velocity[k] = pose.rotation() * velocity_body;
+    results->signed_distance[k] = d.distance;
+    results->normal[k] = d.normal;
+    results->force[k] =
+        contact::ComputeContactForce(config.contact, d.distance, d.normal, results->velocity[k]);
+    if (cp.foot < 0 && d.distance < 0.0) results->body_contact = true;
+  }
+}
+
+void MultibodyPlant::CalcJointTorques(const MultibodyPlantConfig& config,
+                                      const Eigen::VectorXd& tau,
+                                      const Eigen::Ref<const Eigen::VectorXd>& joint_velocities,
+                                      Eigen::Ref<Eigen::VectorXd> tau_joint) const {
+  const double eps = config.joint_friction_regularization;
+  for (int j = 0; j < num_actuators_; ++j) {
+    const int iv = first_actuated_v_ + j;
+    const double qd = joint_velocities[j];
+    double t = tau[j];
+    if (config.effort_limits) {
+      const double limit = model_.effort_limit[iv];
+      if (std::isfinite(limit) && limit > 0) t = std::clamp(t, -limit, limit);
+    }
+    if (config.speed_dependent_limits) {
+      const a1::TorqueRange range = config.actuator.TorqueRangeAt(qd);
+      t = std::max(std::min(t, range.upper), range.lower);
+    }
+    if (config.joint_damping) t -= model_.damping[iv] * qd;
+    if (config.joint_friction) t -= model_.friction[iv] * qd / std::sqrt(qd * qd + eps * eps);
+    tau_joint[j] = t;
+  }
+}
+
+void MultibodyPlant::DoCalcTimeDerivatives(const Context& context,
+                                           Eigen::Ref<Eigen::VectorXd> derivatives) const {
+  const LeafContext& c = context.as_leaf();
+  const MultibodyPlantConfig& config = c.get_abstract_parameter<MultibodyPlantConfig>(0);
+  const Eigen::VectorXd& x = c.get_continuous_state();
+  const Eigen::VectorXd& tau = get_input_port(kTauPort).EvalVector(context);
+  const int nq = model_.nq, nv = model_.nv;
+  NormalizedConfiguration(x.head(nq));
+  v_ = x.tail(nv);
+
+  // q̇.
+  for (int i = 1; i < model_.njoints; ++i) {
+    const int iq = model_.idx_q[i], iv = model_.idx_v[i];
+    if (model_.joint_type[i] == multibody::JointType::kFree) {
+      const Eigen::Vector4d raw = x.segment<4>(iq + 3);  // (x, y, z, w), not normalized
+      const Eigen::Vector4d& u = q_.segment<4>(iq + 3);
+      const Eigen::Matrix3d r = multibody::QuaternionToRotation(u[0], u[1], u[2], u[3]);
+      derivatives.segment<3>(iq) = r * v_.segment<3>(iv);
+      const Eigen::Vector3d w = v_.segment<3>(iv + 3);
+      const Eigen::Vector3d qv = raw.head<3>();
+      const double stabilization = config.quaternion_stabilization * (1.0 - raw.squaredNorm());
+      derivatives.segment<3>(iq + 3) = 0.5 * (raw[3] * w + qv.cross(w)) + stabilization * qv;
+      derivatives[iq + 6] = -0.5 * qv.dot(w) + stabilization * raw[3];
+    } else if (model_.nq_joint[i] == 1) {
+      derivatives[iq] = v_[iv];
+    }
+  }
+
+  // Contact forces as body-frame spatial forces about each body's origin.
+  CalcContactResults(config, q_, v_, &results_);
+  for (auto& f : fext_) f.setZero();
+  for (std::size_t k = 0; k < contact_points_.size(); ++k) {
+    const Eigen::Vector3d& force = results_.force[k];
+    if (force.x() == 0.0 && force.y() == 0.0 && force.z() == 0.0) continue;
+    const int b = contact_points_[k].body;
+    const multibody::SE3& pose = data_.oMi[b];
+    const Eigen::Vector3d force_body = pose.rotation().transpose() * force;
+    const Eigen::Vector3d arm =
+        pose.rotation().transpose() * (results_.point[k] - pose.translation());
+    fext_[b].head<3>() += force_body;
+    fext_[b].tail<3>() += arm.cross(force_body);
+  }
+
+  tau_full_.head(first_actuated_v_).setZero();
+  CalcJointTorques(config, tau, v_.tail(num_actuators_), tau_full_.tail(num_actuators_));
+
+  if (config.gravity) {
+    derivatives.tail(nv) = multibody::Aba(model_, data_, q_, v_, tau_full_, fext_);
+  } else {
+    // The model is const: gravity is removed by adding its weight back as an external force.
+    for (int i = 1; i < model_.njoints; ++i) {
+      const multibody::SpatialInertia& inertia = model_.inertia[i];
+      const Eigen::Vector3d g_body = data_.oMi[i].rotation().transpose() * model_.gravity;
+      // The weight m·g acts at the CoM c: moment about the origin c × m·g = first_moment × g.
+      fext_[i].head<3>() -= inertia.mass() * g_body;
+      fext_[i].tail<3>() -= inertia.first_moment().cross(g_body);
+    }
+    derivatives.tail(nv) = multibody::Aba(model_, data_, q_, v_, tau_full_, fext_);
+  }
+}
+
+void MultibodyPlant::CalcState(const Context& context, Eigen::VectorXd* state) const {
+  *state = context.as_leaf().get_continuous_state();
+  if (free_joint_ > 0) {
+    auto quat = state->segment<4>(model_.idx_q[free_joint_] + 3);
+    quat /= quat.norm();
+  }
+}
+
+void MultibodyPlant::CalcContactResultsOutput(const Context& context,
+                                              PlantContactResults* results) const {
+  const LeafContext& c = context.as_leaf();
+  const Eigen::VectorXd& x = c.get_continuous_state();
+  NormalizedConfiguration(x.head(model_.nq));
+  v_ = x.tail(model_.nv);
+  CalcContactResults(c.get_abstract_parameter<MultibodyPlantConfig>(0), q_, v_, results);
+}
+
+void MultibodyPlant::CalcContactForces(const Context& context, Eigen::VectorXd* forces) const {
+  const PlantContactResults& results =
+      EvalOutputFast(context.as_leaf(), contact_results_port_).get_value<PlantContactResults>();
+  for (std::size_t k = 0; k < contact_points_.size(); ++k) {
+    const int foot = contact_points_[k].foot;
+    if (foot >= 0) forces->segment<3>(3 * foot) = results.force[k];
+  }
+}
+
+void MultibodyPlant::CalcBodyContact(const Context& context, Eigen::VectorXd* flag) const {
+  const PlantContactResults& results =
+      EvalOutputFast(context.as_leaf(), contact_results_port_).get_value<PlantContactResults>();
+  (*flag)[0] = results.body_contact ? 1.0 : 0.0;
+}
+
+}  // namespace caper
