@@ -8,7 +8,7 @@
 // evals_per_sim_s = plant derivative evaluations per simulated second, restarts = integrator
 // re-initializations, final_z = base height at the end (the outcome, to compare integrators).
 //
-// BM_PlantDerivatives: one evaluation of the plant's time derivatives (kinematics, 20 contact
+// BM_PlantDerivatives: one evaluation of the plant's time derivatives (kinematics, 16 contact
 // points against the terrain, joint torque law, ABA with external forces), A1 standing on 4 feet.
 // BM_AbaOnly: the bare ABA at the same state, for reference.
 
