@@ -25,20 +25,69 @@ void ForwardKinematics(const Model& model, DataTpl<T>& data, const InputVector<T
   }
 }
 
+namespace internal {
+
+// Body i's velocity (and acceleration) from its parent's and joint i's rates, specialized by joint
+// type: a 1-dof joint's S qd has one nonzero 3-vector, so v_i x S qd is two cross products.
+template <typename T, bool kAcceleration>
+void PropagateMotion(const Model& model, DataTpl<T>& data, int i, const VectorX<T>& v,
+                     const VectorX<T>* a) {
+  const int p = model.parent[i];
+  const int iv = model.idx_v[i];
+  const SE3Tpl<T>& limi = data.liMi[i];
+  Vector6<T>& vi = data.v[i];
+  if (model.joint_type[i] == JointType::kFree) {
+    const Vector6<T> vj = v.template segment<6>(iv);
+    if (p > 0) {
+      vi = limi.ActInvMotion(data.v[p]) + vj;
+      if constexpr (kAcceleration) {
+        data.a[i] = limi.ActInvMotion(data.a[p]) + a->template segment<6>(iv) + CrossMotion(vi, vj);
+      }
+    } else {
+      vi = vj;
+      if constexpr (kAcceleration) data.a[i] = a->template segment<6>(iv);  // v x vj = 0
+    }
+    return;
+  }
+  if (p > 0) {
+    vi = limi.ActInvMotion(data.v[p]);
+    if constexpr (kAcceleration) data.a[i] = limi.ActInvMotion(data.a[p]);
+  } else {
+    vi.setZero();
+    if constexpr (kAcceleration) data.a[i].setZero();
+  }
+  const Vector3<T> axis = model.joint_axis[i].template cast<T>();
+  const Vector3<T> rate = axis * v[iv];
+  if (model.joint_type[i] == JointType::kPrismatic) {
+    // S qd = [rate; 0]: v x S qd = [w x rate; 0].
+    vi.template head<3>() += rate;
+    if constexpr (kAcceleration) {
+      data.a[i].template head<3>() += axis * (*a)[iv] + vi.template tail<3>().cross(rate);
+    }
+  } else {
+    // S qd = [0; rate]: v x S qd = [v_lin x rate; w x rate].
+    vi.template tail<3>() += rate;
+    if constexpr (kAcceleration) {
+      data.a[i].template head<3>() += vi.template head<3>().cross(rate);
+      data.a[i].template tail<3>() += axis * (*a)[iv] + vi.template tail<3>().cross(rate);
+    }
+  }
+}
+
+}  // namespace internal
+
 template <typename T>
 void ForwardKinematics(const Model& model, DataTpl<T>& data, const InputVector<T>& q,
                        const InputVector<T>& v) {
   for (int i = 1; i < model.njoints; ++i) {
     data.liMi[i] = JointPlacement(model, i, q);
     const int p = model.parent[i];
-    const Vector6<T> vj = JointMotion(model, i, v);
     if (p > 0) {
       data.oMi[i] = data.oMi[p] * data.liMi[i];
-      data.v[i] = data.liMi[i].ActInvMotion(data.v[p]) + vj;
     } else {
       data.oMi[i] = data.liMi[i];
-      data.v[i] = vj;
     }
+    internal::PropagateMotion<T, false>(model, data, i, v, nullptr);
   }
 }
 
@@ -48,17 +97,12 @@ void ForwardKinematics(const Model& model, DataTpl<T>& data, const InputVector<T
   for (int i = 1; i < model.njoints; ++i) {
     data.liMi[i] = JointPlacement(model, i, q);
     const int p = model.parent[i];
-    const Vector6<T> vj = JointMotion(model, i, v);
-    const Vector6<T> aj = JointMotion(model, i, a);
     if (p > 0) {
       data.oMi[i] = data.oMi[p] * data.liMi[i];
-      data.v[i] = data.liMi[i].ActInvMotion(data.v[p]) + vj;
-      data.a[i] = data.liMi[i].ActInvMotion(data.a[p]) + aj + CrossMotion(data.v[i], vj);
     } else {
       data.oMi[i] = data.liMi[i];
-      data.v[i] = vj;
-      data.a[i] = aj;  // v x vj = 0 with v = vj
     }
+    internal::PropagateMotion<T, true>(model, data, i, v, &a);
   }
 }
 

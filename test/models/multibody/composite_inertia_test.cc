@@ -69,8 +69,8 @@ TEST(CompositeInertia, FloatingBaseMatchesCrbaRootAndIgnoresBasePose) {
   std::mt19937 rng(42);
   const Eigen::VectorXd q = RandomConfiguration(model, rng);
   const CompositeInertia composite = CompositeRigidBodyInertia(model, data, q);
-  Crba(model, data, q);  // data.oYcrb[1]: the whole robot's inertia in the world frame
-  const SpatialInertia root = data.oYcrb[1].Transformed(data.oMi[1].Inverse());
+  Crba(model, data, q);  // data.Ycrb[1]: the whole robot's inertia in the trunk frame
+  const SpatialInertia& root = data.Ycrb[1];
   EXPECT_NEAR(root.mass(), composite.mass, 1e-12);
   EXPECT_LT((root.first_moment() - composite.spatial.first_moment()).norm(), 1e-12);
   EXPECT_LT((root.rotational() - composite.spatial.rotational()).norm(), 1e-12);
