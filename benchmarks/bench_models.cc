@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "models/multibody/aba.h"
+#include "models/multibody/composite_inertia.h"
 #include "models/multibody/configuration.h"
 #include "models/multibody/crba.h"
 #include "models/multibody/derivatives.h"
@@ -148,6 +149,41 @@ void BM_AbaDerivatives(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AbaDerivatives);
+
+void BM_RneaDerivativesAutoDiff(benchmark::State& state) {
+  const Inputs& in = Get();
+  DerivativeData dd(in.model);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    ComputeRneaDerivativesAutoDiff(in.model, dd, in.q[k], in.v[k], in.tau[k]);
+    benchmark::DoNotOptimize(dd.dtau_dq.data());
+    k = (k + 1) % in.q.size();
+  }
+}
+BENCHMARK(BM_RneaDerivativesAutoDiff);
+
+void BM_AbaDerivativesAutoDiff(benchmark::State& state) {
+  const Inputs& in = Get();
+  DerivativeData dd(in.model);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    ComputeAbaDerivativesAutoDiff(in.model, dd, in.q[k], in.v[k], in.tau[k]);
+    benchmark::DoNotOptimize(dd.ddq_dq.data());
+    k = (k + 1) % in.q.size();
+  }
+}
+BENCHMARK(BM_AbaDerivativesAutoDiff);
+
+void BM_CompositeInertia(benchmark::State& state) {
+  const Inputs& in = Get();
+  Data data(in.model);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(CompositeRigidBodyInertia(in.model, data, in.q[k]).inertia_about_com);
+    k = (k + 1) % in.q.size();
+  }
+}
+BENCHMARK(BM_CompositeInertia);
 
 }  // namespace
 
