@@ -6,3 +6,8 @@ foreach(bench framework models optimization systems)
     caper_set_warnings(bench_${bench})
   endif()
 endforeach()
+
+# SRB contact-timing optimization: a plain timing program over the shipped tasks.
+add_executable(bench_srb_timing bench_srb_timing.cc)
+target_link_libraries(bench_srb_timing PRIVATE caper_optimization)
+caper_set_warnings(bench_srb_timing)
