@@ -1,0 +1,116 @@
+#pragma once
+
+// The discrete full-body dynamics (4) at one knot, as a templated functor for KnotConstraintSet.
+//
+// Eq. (4) of the paper stacks the equations of motion with the contact condition. As printed it has
+// two typos: the lower-left block must be −J_s (not −J_sᵀ: the block multiplies q̈, so it is the
+// Jacobian itself), and the right-hand side of its second row must be J̇_s·q̇ (the time derivative
+// of J_s q̇ = 0 is J_s q̈ + J̇_s q̇ = 0). The corrected system is
+//   H q̈ + C q̇ + g = B τ + B_f τ_f + J_sᵀ F_s,     J_s q̈ + J̇_s q̇ = 0.
+// We transcribe it at dt with semi-implicit Euler (integration_residual.h advances q with v_{k+1}):
+//   RNEA(q_k, v_k, (v_{k+1} − v_k)/dt) − S τ_k − Σ_s J_s(q_k)ᵀ F_s,k  [+ d q̇ + f_c tanh(q̇/ε)] = 0,
+// and hold every stance foot at a fixed world point at position level (stance_foot_position.h),
+// which implies the second row at the knots without its drift. J_s is the linear part of the foot
+// frame's Jacobian in world axes (F_s is a force through the foot centre, world frame), so
+// J_sᵀF = [R_bᵀF; R_bᵀ((p_f − p_b) × F); (w_j × (p_f − p_j))·F per leg joint], evaluated from the
+// body placements the RNEA has just computed.
+// FullBodyDynamicsConstraint assembles the residual per knot from InverseDynamicsResidual
+// ([x_k; v_k; v_{k+1}], 54 inputs), −τ_k (12, the model's joint order) and, per stance foot,
+// −ContactGeneralizedForce ([x_k; F_s], 21 inputs): each part is differentiated by AutoDiff on its
+// own small input. Output: the 18 generalized-force residuals (N, N·m). Joint friction (optional,
+// eq. (4)'s B_f τ_f): viscous d and a smoothed Coulomb term f_c·tanh(q̇_{k+1}/ε) opposing the joint
+// speed.
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "models/multibody/kinematics.h"
+#include "models/multibody/model.h"
+#include "models/multibody/rnea.h"
+#include "optimization/full_body/knot_configuration.h"
+
+namespace caper::opt {
+
+/// Per-knot data the full-body functors read (shared by all sets of one transcription).
+struct FullBodyKnotData {
+  const multibody::Model* model = nullptr;
+  double dt = 0.01;
+  std::vector<Eigen::Matrix3d> reference_rotation;    // R_ref,k, k = 0..N
+  std::vector<Eigen::Vector4d> reference_quaternion;  // its quaternion (x, y, z, w)
+  std::vector<Eigen::Vector3d> reference_com;         // SRB COM p_ref,k
+  Eigen::VectorXd final_joints;                       // q_N^d (12)
+  double joint_damping = 0.0;                         // d (N·m·s/rad), 0 = off
+  double joint_coulomb = 0.0;                         // f_c (N·m), 0 = off
+  double coulomb_smoothing = 0.05;                    // ε (rad/s)
+};
+
+/// RNEA(q_k, v_k, (v_{k+1} − v_k)/dt) [+ joint friction] of inputs [x_k; v_k; v_{k+1}] (54).
+struct InverseDynamicsResidual {
+  static constexpr int kInputSize = kFbKnotSize + 2 * kFbVelocitySize;
+  static constexpr int kOutputSize = kFbVelocitySize;
+
+  std::shared_ptr<const FullBodyKnotData> data;
+  std::vector<int> knots;  // the transcription knot of each row block
+
+  template <class T>
+  void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
+                  Eigen::Matrix<T, kOutputSize, 1>& y) const {
+    const multibody::Model& model = *data->model;
+    const multibody::VectorX<T> q =
+        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    const multibody::VectorX<T> v = x.template segment<kFbVelocitySize>(kFbKnotSize);
+    const multibody::VectorX<T> v_next =
+        x.template segment<kFbVelocitySize>(kFbKnotSize + kFbVelocitySize);
+    const multibody::VectorX<T> a = (v_next - v) / T(data->dt);
+    y = multibody::Rnea(model, FullBodyWorkspace<T>(model), q, v, a);
+    if (data->joint_damping > 0.0 || data->joint_coulomb > 0.0) {
+      using std::tanh;
+      for (int i = 0; i < kFbJoints; ++i) {
+        const T speed = v_next[6 + i];
+        y[6 + i] += T(data->joint_damping) * speed +
+                    T(data->joint_coulomb) * tanh(speed / T(data->coulomb_smoothing));
+      }
+    }
+  }
+};
+
+/// J_s(q_k)ᵀ F of one foot, inputs [x_k (18); F (3, world)], output 18 (see the header comment).
+struct ContactGeneralizedForce {
+  static constexpr int kInputSize = kFbKnotSize + 3;
+  static constexpr int kOutputSize = kFbVelocitySize;
+
+  std::shared_ptr<const FullBodyKnotData> data;
+  std::vector<int> knots;        // per (knot, foot) entry
+  std::vector<int> foot_frames;  // per entry
+
+  template <class T>
+  void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
+                  Eigen::Matrix<T, kOutputSize, 1>& y) const {
+    const multibody::Model& model = *data->model;
+    const multibody::VectorX<T> q =
+        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
+    multibody::ForwardKinematics(model, work, q);
+    const Eigen::Matrix<T, 3, 1> force = x.template segment<3>(kFbKnotSize);
+    const multibody::Frame& frame = model.frames[foot_frames[j]];
+    const Eigen::Matrix<T, 3, 1> foot =
+        work.oMi[frame.body].ActPoint(frame.placement.translation().template cast<T>());
+    y.setZero();
+    for (const int b : model.support[frame.body]) {
+      const int iv = model.idx_v[b];
+      const Eigen::Matrix<T, 3, 3>& r = work.oMi[b].rotation();
+      const Eigen::Matrix<T, 3, 1> arm = foot - work.oMi[b].translation();
+      if (model.joint_type[b] == multibody::JointType::kFree) {
+        y.template segment<3>(iv) = r.transpose() * force;
+        y.template segment<3>(iv + 3) = r.transpose() * arm.cross(force);
+      } else {
+        const Eigen::Matrix<T, 3, 1> w = r * model.joint_axis[b].template cast<T>();
+        y[iv] = w.cross(arm).dot(force);
+      }
+    }
+  }
+};
+
+}  // namespace caper::opt

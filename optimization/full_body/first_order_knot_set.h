@@ -1,0 +1,94 @@
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "optimization/nlp/autodiff_function.h"
+#include "optimization/nlp/constraint_set.h"
+
+namespace caper::opt {
+
+/// KnotConstraintSet's first-order twin (same knot_inputs convention: column k lists the x_local
+/// entries knot k reads, in the functor's argument order): values and exact Jacobians by
+/// AutoDiff, no Hessian. For functors whose input is too large for the nested AutoDiff Hessian
+/// (the full-body blocks read 18 to 54 variables; the solver uses a limited-memory Hessian).
+template <class Functor>
+class FirstOrderKnotSet final : public ConstraintSet {
+ public:
+  static constexpr int kIn = Functor::kInputSize;
+  static constexpr int kOut = Functor::kOutputSize;
+  using Function = AutoDiffFunction<Functor, kIn, kOut>;
+
+  /// Throws std::invalid_argument if knot_inputs does not have kIn rows.
+  FirstOrderKnotSet(std::string name, std::vector<std::string> variable_sets,
+                    Eigen::MatrixXi knot_inputs, Functor functor)
+      : ConstraintSet(name, kOut * static_cast<int>(knot_inputs.cols()), std::move(variable_sets)),
+        function_(std::move(functor)),
+        knot_inputs_(std::move(knot_inputs)) {
+    if (knot_inputs_.rows() != kIn) {
+      throw std::invalid_argument("constraint set '" + this->name() + "': knot inputs need " +
+                                  std::to_string(kIn) + " rows");
+    }
+  }
+
+  int num_knots() const { return static_cast<int>(knot_inputs_.cols()); }
+
+  void Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                Eigen::Ref<Eigen::VectorXd> g) const override {
+    for (int k = 0; k < num_knots(); ++k) {
+      Gather(x_local, k);
+      function_.Value(k, input_, output_);
+      g.template segment<kOut>(k * kOut) = output_;
+    }
+  }
+
+  SparsityPattern JacobianPattern() const override {
+    SparsityPattern pattern;
+    pattern.reserve(static_cast<size_t>(num_knots()) * kIn * kOut);
+    for (int k = 0; k < num_knots(); ++k) {
+      for (int r = 0; r < kOut; ++r) {
+        for (int c = 0; c < kIn; ++c) pattern.push_back({k * kOut + r, knot_inputs_(c, k)});
+      }
+    }
+    return pattern;
+  }
+
+  void EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                        Eigen::Ref<Eigen::VectorXd> values) const override {
+    Eigen::Index v = 0;
+    for (int k = 0; k < num_knots(); ++k) {
+      Gather(x_local, k);
+      function_.ValueAndJacobian(k, input_, output_, *jacobian_);
+      for (int r = 0; r < kOut; ++r) {
+        for (int c = 0; c < kIn; ++c) values[v++] = (*jacobian_)(r, c);
+      }
+    }
+  }
+
+ private:
+  void Gather(const Eigen::Ref<const Eigen::VectorXd>& x_local, int knot) const {
+    for (int i = 0; i < kIn; ++i) input_[i] = x_local[knot_inputs_(i, knot)];
+  }
+
+  Function function_;
+  Eigen::MatrixXi knot_inputs_;
+  mutable typename Function::Input input_;
+  mutable typename Function::Output output_;
+  std::unique_ptr<typename Function::Jacobian> jacobian_ =
+      std::make_unique<typename Function::Jacobian>();
+};
+
+template <class Functor>
+std::unique_ptr<FirstOrderKnotSet<Functor>> MakeFirstOrderKnotSet(
+    std::string name, std::vector<std::string> variable_sets, Eigen::MatrixXi knot_inputs,
+    Functor functor) {
+  return std::make_unique<FirstOrderKnotSet<Functor>>(std::move(name), std::move(variable_sets),
+                                                      std::move(knot_inputs), std::move(functor));
+}
+
+}  // namespace caper::opt

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "optimization/full_body/dynamics_residual.h"
+#include "optimization/nlp/autodiff_function.h"
+#include "optimization/nlp/constraint_set.h"
+
+namespace caper::opt {
+
+/// The dynamics (4) per interval k (see dynamics_residual.h):
+///   RNEA(q_k, v_k, (v_{k+1} − v_k)/dt) [+ friction] − S τ_k − Σ_s J_s(q_k)ᵀ F_s,k = 0,
+/// with exact first derivatives: the RNEA part by AutoDiff over its 54 inputs, each foot's
+/// contact term by AutoDiff over its 21, −S τ_k exactly. x_local is the full-body x (all four
+/// variable sets, so local indices are global).
+class FullBodyDynamicsConstraint final : public ConstraintSet {
+ public:
+  struct Knot {
+    int interval = 0;
+    int q = 0, v = 0, v_next = 0, tau = 0;  // first indices of x_k, v_k, v_{k+1}, τ_k
+    std::vector<int> foot_frames;           // stance feet
+    std::vector<int> forces;                // first index of each foot's F
+  };
+
+  FullBodyDynamicsConstraint(std::string name, std::vector<std::string> variable_sets,
+                             std::shared_ptr<const FullBodyKnotData> data, std::vector<Knot> knots);
+
+  void Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                Eigen::Ref<Eigen::VectorXd> g) const override;
+  SparsityPattern JacobianPattern() const override;
+  void EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                        Eigen::Ref<Eigen::VectorXd> values) const override;
+
+ private:
+  using Rnea = AutoDiffFunction<InverseDynamicsResidual, 54, 18>;
+  using Contact = AutoDiffFunction<ContactGeneralizedForce, 21, 18>;
+  void GatherRnea(const Eigen::Ref<const Eigen::VectorXd>& x, const Knot& knot) const;
+  void GatherContact(const Eigen::Ref<const Eigen::VectorXd>& x, const Knot& knot, int s) const;
+
+  std::vector<Knot> knots_;
+  std::vector<int> contact_entry_;  // first ContactGeneralizedForce entry of each knot
+  Rnea rnea_;
+  Contact contact_;
+  mutable Rnea::Input rnea_in_;
+  mutable Contact::Input contact_in_;
+  mutable Rnea::Output out_, contact_out_;
+  std::unique_ptr<Rnea::Jacobian> rnea_jac_ = std::make_unique<Rnea::Jacobian>();
+  std::unique_ptr<Contact::Jacobian> contact_jac_ = std::make_unique<Contact::Jacobian>();
+};
+
+}  // namespace caper::opt

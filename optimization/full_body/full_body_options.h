@@ -1,0 +1,28 @@
+#pragma once
+
+#include "optimization/nlp/solver_options.h"
+
+namespace caper::opt {
+
+/// Options of the full-body optimization (problem (5)); the weights, a, q_N^d and F_min come from
+/// the task's FullBodySettings.
+struct FullBodyOptions {
+  double dt = 0.01;  // knot spacing (s); N_i = round(T_i / dt), at least 1
+  /// Ipopt: limited-memory Hessian (the constraint blocks give exact first derivatives only).
+  SolverOptions solver = [] {
+    SolverOptions s;
+    s.tolerance = 1e-6;
+    s.constraint_tolerance = 1e-6;
+    s.max_iterations = 1000;
+    s.hessian = HessianMode::kLimitedMemory;
+    return s;
+  }();
+  bool voltage_envelope = false;        // the actuator's voltage band (a1::ActuatorModel)
+  bool clearance = true;                // link clearance from the terrain
+  bool self_collision = true;           // legs with each other and feet with the trunk
+  double clearance_margin = 0.01;       // m above the terrain
+  double self_collision_margin = 0.01;  // m between shapes
+  int pre_landing_knots = -1;           // a; -1: the task's
+};
+
+}  // namespace caper::opt

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace caper::opt {
+
+/// What the full-body optimization reads from the SRB timing solution (or from a hand-made
+/// reference in tests): the phase durations T_i and stance feet, the body reference sampled in time
+/// (whole-body COM p and trunk rotation R, body to world), and where each foot touches the terrain
+/// at the start. SrbPlan converts to it (srb_reference.h).
+struct FullBodyReference {
+  std::vector<std::string> feet;          // names, e.g. FR, FL, RR, RL
+  std::vector<double> durations;          // T_i (s)
+  std::vector<std::vector<int>> stance;   // per phase: indices into feet
+  std::vector<double> times;              // increasing, from 0 to Σ T_i
+  Eigen::Matrix3Xd com;                   // 3 × samples (world, m)
+  std::vector<Eigen::Matrix3d> rotation;  // per sample
+  Eigen::Matrix3Xd contact_points;        // 3 × feet: contact points at t = 0 (world)
+
+  double total_time() const;
+  /// p(t) linearly and R(t) along the geodesic between the samples around t (clamped to the
+  /// sampled interval). Throws std::logic_error when there are fewer than 2 samples.
+  void Sample(double t, Eigen::Vector3d& com_out, Eigen::Matrix3d& rotation_out) const;
+  /// Throws std::invalid_argument naming the first inconsistency (sizes, order, stance indices).
+  void Validate() const;
+};
+
+}  // namespace caper::opt

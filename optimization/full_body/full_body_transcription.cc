@@ -1,0 +1,534 @@
+#include "optimization/full_body/full_body_transcription.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "framework/math/so3.h"
+#include "models/a1/a1_parameters.h"
+#include "models/multibody/center_of_mass.h"
+#include "models/multibody/configuration.h"
+#include "models/multibody/jacobian.h"
+#include "models/multibody/kinematics.h"
+#include "models/multibody/rnea.h"
+#include "optimization/full_body/com_position.h"
+#include "optimization/full_body/contact_force_limits.h"
+#include "optimization/full_body/first_order_knot_set.h"
+#include "optimization/full_body/full_body_costs.h"
+#include "optimization/full_body/full_body_dynamics_constraint.h"
+#include "optimization/full_body/integration_residual.h"
+#include "optimization/full_body/link_geometry.h"
+#include "optimization/full_body/stance_foot_position.h"
+#include "optimization/full_body/timed_constraint_set.h"
+#include "optimization/nlp/knot_cost_term.h"
+
+namespace caper::opt {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kGeometryPoints = 16;  // 4 knee + 4 foot spheres + 8 trunk corners (A1)
+constexpr int kGeometryPairs = 16;   // knee/foot spheres of 4 neighbouring leg pairs
+constexpr int kGeometryTrunk = 4;    // foot spheres against the trunk
+using A1Geometry = LinkGeometry<kGeometryPoints, kGeometryPairs, kGeometryTrunk>;
+
+[[noreturn]] void Fail(const std::string& what) {
+  throw std::invalid_argument("full-body transcription: " + what);
+}
+
+// The terrain height under (x, y): the ground (0) or the top of a platform whose footprint,
+// grown by `margin`, contains the point.
+double TerrainHeightUnder(const JumpTask& task, double x, double y, double margin) {
+  double h = 0.0;
+  for (const Platform& p : task.platforms) {
+    if (std::abs(x - p.center.x()) <= 0.5 * p.size.x() + margin &&
+        std::abs(y - p.center.y()) <= 0.5 * p.size.y() + margin) {
+      h = std::max(h, p.top());
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+FullBodyTranscription::FullBodyTranscription(const multibody::Model& model, const JumpTask& task,
+                                             const FullBodyReference& reference,
+                                             const FullBodyOptions& options)
+    : model_(model),
+      task_(task),
+      options_(options),
+      data_(std::make_shared<FullBodyKnotData>()),
+      timer_(std::make_shared<EvaluationTimer>()),
+      sets_{"fb_q", "fb_v", "fb_tau", "fb_force"} {
+  if (!model.floating_base || model.nq != 19 || model.nv != 18) {
+    Fail("the model must have a floating base and 12 joints (nq 19, nv 18)");
+  }
+  if (!(options.dt > 0.0)) Fail("dt must be positive");
+  reference.Validate();
+  for (const std::string& foot : reference.feet) {
+    const std::string frame = foot + "_foot";
+    if (!model.HasFrame(frame)) Fail("no frame '" + frame + "' for foot " + foot);
+    foot_frames_.push_back(model.FrameIndex(frame));
+  }
+  BuildSchedule(reference);
+  AddVariables(reference);
+  AddDynamics();
+  AddStanceAndContact(reference);
+  AddGeometry();
+  AddCosts();
+}
+
+int FullBodyTranscription::PhaseOfInterval(int k) const {
+  if (k >= num_intervals_) return static_cast<int>(phase_knots_.size()) - 1;
+  return interval_phase_[k];
+}
+
+bool FullBodyTranscription::InStance(int k, int foot) const {
+  if (k < 0 || k >= num_intervals_) return false;
+  const auto& s = stance_[interval_phase_[k]];
+  return std::find(s.begin(), s.end(), foot) != s.end();
+}
+
+void FullBodyTranscription::BuildSchedule(const FullBodyReference& reference) {
+  const int num_phases = static_cast<int>(reference.durations.size());
+  stance_ = reference.stance;
+  std::vector<double> phase_start(num_phases, 0.0);
+  for (int i = 0; i < num_phases; ++i) {
+    phase_knots_.push_back(
+        std::max(1, static_cast<int>(std::lround(reference.durations[i] / options_.dt))));
+    if (i > 0) phase_start[i] = phase_start[i - 1] + reference.durations[i - 1];
+    for (int m = 0; m < phase_knots_[i]; ++m) interval_phase_.push_back(i);
+  }
+  num_intervals_ = static_cast<int>(interval_phase_.size());
+  if (stance_[0].empty()) Fail("the first phase must have feet in stance");
+  // Feet may only lift off: a foot in stance in phase i was in stance in every earlier phase.
+  for (int i = 1; i < num_phases; ++i) {
+    for (const int f : stance_[i]) {
+      if (std::find(stance_[i - 1].begin(), stance_[i - 1].end(), f) == stance_[i - 1].end()) {
+        Fail("foot " + reference.feet[f] + " touches down in phase " + std::to_string(i) +
+             " (the transcription ends before landing)");
+      }
+    }
+  }
+  pre_landing_ = options_.pre_landing_knots >= 0 ? options_.pre_landing_knots
+                                                 : task_.full_body.pre_landing_knots;
+  if (pre_landing_ < 0 || pre_landing_ >= num_intervals_) {
+    Fail("pre-landing knots a = " + std::to_string(pre_landing_) +
+         " must be in [0, N) with N = " + std::to_string(num_intervals_));
+  }
+
+  FullBodyKnotData& d = *data_;
+  d.model = &model_;
+  d.dt = options_.dt;
+  if (task_.full_body.joint_friction) {
+    const a1::A1Parameters a1;
+    d.joint_damping = a1.joint_damping;
+    d.joint_coulomb = a1.joint_friction;
+  }
+  const a1::A1Parameters a1;
+  if (task_.full_body.final_joint_angles.empty()) {
+    d.final_joints = a1.AllLegs(a1.standing_leg_pose);
+  } else if (task_.full_body.final_joint_angles.size() == 12) {
+    d.final_joints =
+        Eigen::Map<const Eigen::VectorXd>(task_.full_body.final_joint_angles.data(), 12);
+  } else {
+    Fail("final_joint_angles needs 12 entries");
+  }
+  // Knot m of phase i reads the reference at T_start,i + (m / N_i) T_i.
+  int k = 0;
+  for (int i = 0; i < num_phases; ++i) {
+    for (int m = 0; m < phase_knots_[i] + (i + 1 == num_phases ? 1 : 0); ++m, ++k) {
+      const double t = phase_start[i] + reference.durations[i] * m / phase_knots_[i];
+      Eigen::Vector3d p;
+      Eigen::Matrix3d r;
+      reference.Sample(t, p, r);
+      d.reference_com.push_back(p);
+      d.reference_rotation.push_back(r);
+      d.reference_quaternion.push_back(math::RotationToQuaternion(r));
+    }
+  }
+}
+
+void FullBodyTranscription::AddVariables(const FullBodyReference& reference) {
+  const int n = num_knots();
+  const FullBodyKnotData& d = *data_;
+  // Force slots: one per stance foot per interval.
+  force_index_.assign(num_intervals_, std::vector<int>(reference.feet.size(), -1));
+  num_forces_ = 0;
+  for (int k = 0; k < num_intervals_; ++k) {
+    for (const int f : stance_[interval_phase_[k]]) force_index_[k][f] = 3 * num_forces_++;
+  }
+  q_offset_ = 0;
+  v_offset_ = 18 * n;
+  tau_offset_ = v_offset_ + 18 * n;
+  force_offset_ = tau_offset_ + 12 * num_intervals_;
+  for (auto& row : force_index_) {
+    for (int& i : row) {
+      if (i >= 0) i += force_offset_;
+    }
+  }
+
+  // Initial guess: the reference with the joints at q_N^d; base placed so the COM is on p_ref.
+  multibody::Data work(model_);
+  Eigen::VectorXd q_body = multibody::Neutral(model_);
+  q_body.tail(12) = d.final_joints;
+  const Eigen::Vector3d com_in_base = multibody::CenterOfMass(model_, work, q_body);
+  Eigen::VectorXd q_lo(18 * n), q_hi(18 * n), q_init(18 * n);
+  Eigen::VectorXd v_lo(18 * n), v_hi(18 * n), v_init = Eigen::VectorXd::Zero(18 * n);
+  const int first_posing = num_intervals_ - pre_landing_;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Matrix3d& r = d.reference_rotation[k];
+    q_init.segment<3>(18 * k) = d.reference_com[k] - r * com_in_base;
+    q_init.segment<3>(18 * k + 3).setZero();
+    q_init.segment<12>(18 * k + 6) = d.final_joints;
+    q_lo.segment<6>(18 * k).setConstant(-kInf);
+    q_hi.segment<6>(18 * k).setConstant(kInf);
+    q_lo.segment<12>(18 * k + 6) = model_.lower_position_limit.tail(12);
+    q_hi.segment<12>(18 * k + 6) = model_.upper_position_limit.tail(12);
+    v_lo.segment<6>(18 * k).setConstant(-kInf);
+    v_hi.segment<6>(18 * k).setConstant(kInf);
+    v_hi.segment<12>(18 * k + 6) = model_.velocity_limit.tail(12);
+    v_lo.segment<12>(18 * k + 6) = -model_.velocity_limit.tail(12);
+    if (k >= first_posing) {  // pre-landing configuration (and the final one at k = N)
+      q_lo.segment<12>(18 * k + 6) = d.final_joints;
+      q_hi.segment<12>(18 * k + 6) = d.final_joints;
+      v_lo.segment<12>(18 * k + 6).setZero();
+      v_hi.segment<12>(18 * k + 6).setZero();
+    }
+    if (k > 0) {
+      const Eigen::Matrix3d& r0 = d.reference_rotation[k - 1];
+      v_init.segment<3>(18 * k) =
+          r.transpose() * (d.reference_com[k] - d.reference_com[k - 1]) / options_.dt;
+      v_init.segment<3>(18 * k + 3) = math::Log(Eigen::Matrix3d(r0.transpose() * r)) / options_.dt;
+    }
+  }
+  // Initial orientation and velocity.
+  q_lo.segment<3>(3).setZero();
+  q_hi.segment<3>(3).setZero();
+  v_lo.head(18).setZero();
+  v_hi.head(18).setZero();
+  v_init.head(18).setZero();
+  program_.AddVariableSet(VariableSet("fb_q", q_lo, q_hi, q_init.cwiseMax(q_lo).cwiseMin(q_hi)));
+  program_.AddVariableSet(VariableSet("fb_v", v_lo, v_hi, v_init.cwiseMax(v_lo).cwiseMin(v_hi)));
+
+  const Eigen::VectorXd tau_max = model_.effort_limit.tail(12).replicate(num_intervals_, 1);
+  program_.AddVariableSet(
+      VariableSet("fb_tau", -tau_max, tau_max, Eigen::VectorXd::Zero(12 * num_intervals_)));
+
+  const double weight = model_.TotalMass() * -model_.gravity.z();
+  const double f_min = std::max(task_.full_body.min_normal_force, task_.min_normal_force);
+  Eigen::VectorXd f_lo(3 * num_forces_), f_hi(3 * num_forces_), f_init(3 * num_forces_);
+  for (int k = 0; k < num_intervals_; ++k) {
+    const double share = weight / static_cast<double>(stance_[interval_phase_[k]].size());
+    for (std::size_t f = 0; f < reference.feet.size(); ++f) {
+      const int i = force_index_[k][f] - force_offset_;
+      if (i < 0) continue;
+      f_lo.segment<3>(i) << -kInf, -kInf, f_min;
+      f_hi.segment<3>(i) << kInf, kInf, task_.max_normal_force;
+      f_init.segment<3>(i) << 0.0, 0.0, std::clamp(share, f_min, task_.max_normal_force);
+    }
+  }
+  program_.AddVariableSet(VariableSet("fb_force", f_lo, f_hi, f_init));
+}
+
+void FullBodyTranscription::AddDynamics() {
+  const auto wrap = [this](std::unique_ptr<ConstraintSet> set) {
+    program_.AddConstraintSet(std::make_unique<TimedConstraintSet>(std::move(set), timer_));
+  };
+  // (4), one set for all intervals.
+  std::vector<FullBodyDynamicsConstraint::Knot> knots;
+  for (int k = 0; k < num_intervals_; ++k) {
+    FullBodyDynamicsConstraint::Knot knot;
+    knot.interval = k;
+    knot.q = q_index(k);
+    knot.v = v_index(k);
+    knot.v_next = v_index(k + 1);
+    knot.tau = tau_index(k);
+    for (const int f : stance_[interval_phase_[k]]) {
+      knot.foot_frames.push_back(foot_frames_[f]);
+      knot.forces.push_back(force_index(k, f));
+    }
+    knots.push_back(std::move(knot));
+  }
+  wrap(std::make_unique<FullBodyDynamicsConstraint>("fb_dynamics", sets_, data_, std::move(knots)));
+  // q_{k+1} = q_k ⊕ v_{k+1} dt.
+  IntegrationResidual integration;
+  integration.data = data_;
+  Eigen::MatrixXi inputs(54, num_intervals_);
+  for (int k = 0; k < num_intervals_; ++k) {
+    integration.knots.push_back(k);
+    for (int r = 0; r < 18; ++r) {
+      inputs(r, k) = q_index(k) + r;
+      inputs(18 + r, k) = q_index(k + 1) + r;
+      inputs(36 + r, k) = v_index(k + 1) + r;
+    }
+  }
+  wrap(MakeFirstOrderKnotSet("fb_integration", sets_, inputs, std::move(integration)));
+}
+
+void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& reference) {
+  const auto wrap = [this](std::unique_ptr<ConstraintSet> set) {
+    program_.AddConstraintSet(std::make_unique<TimedConstraintSet>(std::move(set), timer_));
+  };
+  const a1::A1Parameters a1;
+  // Stance feet at their contact points: the foot centre one radius above it (flat terrain).
+  StanceFootPosition stance;
+  stance.data = data_;
+  std::vector<Eigen::Vector3d> targets;
+  for (int k = 0; k < num_intervals_; ++k) {
+    for (std::size_t f = 0; f < foot_frames_.size(); ++f) {
+      if (!InStance(k, static_cast<int>(f))) continue;
+      stance.knots.push_back(k);
+      stance.foot_frames.push_back(foot_frames_[f]);
+      targets.push_back(reference.contact_points.col(static_cast<int>(f)) +
+                        Eigen::Vector3d(0.0, 0.0, a1.foot_radius));
+    }
+  }
+  const int num_stance = static_cast<int>(targets.size());
+  Eigen::MatrixXi inputs(18, num_stance);
+  Eigen::VectorXd bound(3 * num_stance);
+  for (int j = 0; j < num_stance; ++j) {
+    for (int r = 0; r < 18; ++r) inputs(r, j) = q_index(stance.knots[j]) + r;
+    bound.segment<3>(3 * j) = targets[j];
+  }
+  auto stance_set = MakeFirstOrderKnotSet("fb_stance_feet", sets_, inputs, std::move(stance));
+  stance_set->SetBounds(bound, bound);
+  wrap(std::move(stance_set));
+
+  // The initial COM on the reference's.
+  ComPosition com;
+  com.data = data_;
+  com.knots = {0};
+  Eigen::MatrixXi com_inputs(18, 1);
+  for (int r = 0; r < 18; ++r) com_inputs(r, 0) = q_index(0) + r;
+  auto com_set = MakeFirstOrderKnotSet("fb_initial_com", sets_, com_inputs, std::move(com));
+  com_set->SetBounds(data_->reference_com[0], data_->reference_com[0]);
+  wrap(std::move(com_set));
+
+  // Friction pyramid per stance force.
+  if (num_forces_ > 0) {
+    Eigen::MatrixXi f_inputs(3, num_forces_);
+    for (int j = 0; j < num_forces_; ++j) {
+      for (int c = 0; c < 3; ++c) f_inputs(c, j) = force_offset_ + 3 * j + c;
+    }
+    auto friction =
+        MakeFirstOrderKnotSet("fb_friction", sets_, f_inputs, FrictionPyramid{task_.friction});
+    friction->SetBounds(Eigen::VectorXd::Constant(4 * num_forces_, -kInf),
+                        Eigen::VectorXd::Zero(4 * num_forces_));
+    wrap(std::move(friction));
+  }
+
+  if (options_.voltage_envelope) {
+    const a1::ActuatorModel& m = a1.actuator;
+    VoltageEnvelope envelope;
+    envelope.torque_gain = m.winding_resistance / (m.torque_constant * m.gear_ratio);
+    envelope.speed_gain = m.gear_ratio * m.torque_constant;
+    Eigen::MatrixXi v_inputs(36, num_intervals_);
+    for (int k = 0; k < num_intervals_; ++k) {
+      for (int r = 0; r < 12; ++r) {
+        v_inputs(r, k) = tau_index(k) + r;
+        v_inputs(12 + r, k) = v_index(k) + 6 + r;
+        v_inputs(24 + r, k) = v_index(k + 1) + 6 + r;
+      }
+    }
+    auto set = MakeFirstOrderKnotSet("fb_voltage", sets_, v_inputs, envelope);
+    const Eigen::VectorXd vmax = Eigen::VectorXd::Constant(24, m.max_voltage);
+    set->SetBounds((-vmax).replicate(num_intervals_, 1), vmax.replicate(num_intervals_, 1));
+    wrap(std::move(set));
+  }
+}
+
+void FullBodyTranscription::AddGeometry() {
+  if (!options_.clearance && !options_.self_collision) return;
+  A1Geometry geometry;
+  geometry.data = data_;
+  std::vector<BodyPoint> points;
+  std::vector<int> point_leg;  // index into foot_frames_ of the sphere's leg, -1 for the trunk
+  std::vector<int> foot_point(foot_frames_.size(), -1), knee_point(foot_frames_.size(), -1);
+  const int trunk = 1;
+  for (const multibody::CollisionGeometry& c : model_.collisions) {
+    if (c.type == multibody::GeometryType::kSphere) {
+      int leg = -1;
+      for (std::size_t f = 0; f < task_.feet.size(); ++f) {
+        if (c.link.rfind(task_.feet[f] + "_", 0) == 0) leg = static_cast<int>(f);
+      }
+      if (leg < 0) continue;
+      const bool is_foot = c.link == task_.feet[leg] + "_foot";
+      (is_foot ? foot_point : knee_point)[leg] = static_cast<int>(points.size());
+      points.push_back({c.body, c.placement.translation(), c.radius});
+    } else if (c.body == trunk) {
+      geometry.trunk_body = trunk;
+      geometry.trunk_center = c.placement.translation();
+      const Eigen::Vector3d half = 0.5 * c.size;
+      const a1::A1Parameters a1;
+      geometry.trunk_semi_axes =
+          std::pow(3.0, 0.125) *
+          (half + Eigen::Vector3d::Constant(a1.foot_radius + options_.self_collision_margin));
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d sign((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1,
+                                   (corner & 4) ? 1 : -1);
+        points.push_back(
+            {trunk, c.placement.translation() + c.placement.rotation() * sign.cwiseProduct(half),
+             0.0});
+      }
+    }
+  }
+  if (static_cast<int>(points.size()) != kGeometryPoints || foot_frames_.size() != 4) {
+    Fail("the geometry constraints expect 4 knee spheres, 4 foot spheres and a trunk box");
+  }
+  for (int f = 0; f < 4; ++f) {
+    if (foot_point[f] < 0 || knee_point[f] < 0) Fail("missing knee or foot sphere");
+  }
+  std::copy(points.begin(), points.end(), geometry.points.begin());
+  // Neighbouring legs in FR, FL, RR, RL order: FR-FL, RR-RL, FR-RR, FL-RL.
+  const std::array<std::array<int, 2>, 4> legs{{{0, 1}, {2, 3}, {0, 2}, {1, 3}}};
+  Eigen::VectorXd pair_min(kGeometryPairs);
+  int p = 0;
+  for (const auto& lp : legs) {
+    for (const int a : {knee_point[lp[0]], foot_point[lp[0]]}) {
+      for (const int b : {knee_point[lp[1]], foot_point[lp[1]]}) {
+        geometry.pairs[p] = {a, b};
+        const double d = points[a].radius + points[b].radius + options_.self_collision_margin;
+        pair_min[p++] = d * d;
+      }
+    }
+  }
+  for (int f = 0; f < 4; ++f) geometry.trunk_points[f] = foot_point[f];
+
+  // Bounds per knot: clearance rows from the terrain under each point at the initial guess.
+  const int n = num_knots();
+  const Eigen::VectorXd x0 = program_.InitialValues();
+  multibody::Data work(model_);
+  Eigen::VectorXd lower(A1Geometry::kOutputSize * n), upper(A1Geometry::kOutputSize * n);
+  upper.setConstant(kInf);
+  Eigen::MatrixXi inputs(18, n);
+  for (int k = 0; k < n; ++k) {
+    geometry.knots.push_back(k);
+    for (int r = 0; r < 18; ++r) inputs(r, k) = q_index(k) + r;
+    multibody::ForwardKinematics(model_, work, Configuration(x0, k));
+    const int row = A1Geometry::kOutputSize * k;
+    for (int i = 0; i < kGeometryPoints; ++i) {
+      const Eigen::Vector3d w = work.oMi[points[i].body].ActPoint(points[i].point);
+      lower[row + i] = options_.clearance ? TerrainHeightUnder(task_, w.x(), w.y(), 0.05) +
+                                                options_.clearance_margin
+                                          : -kInf;
+    }
+    for (int f = 0; f < 4; ++f) {
+      // Stance feet sit on the terrain (held by fb_stance_feet); so does any foot at knot 0.
+      if (InStance(k, f) || InStance(k - 1, f) || k == 0) lower[row + foot_point[f]] = -kInf;
+    }
+    lower.segment(row + kGeometryPoints, kGeometryPairs) =
+        options_.self_collision ? pair_min : Eigen::VectorXd::Constant(kGeometryPairs, -kInf);
+    lower.segment(row + kGeometryPoints + kGeometryPairs, kGeometryTrunk)
+        .setConstant(options_.self_collision ? 1.0 : -kInf);
+  }
+  auto set = MakeFirstOrderKnotSet("fb_geometry", sets_, inputs, std::move(geometry));
+  set->SetBounds(lower, upper);
+  program_.AddConstraintSet(std::make_unique<TimedConstraintSet>(std::move(set), timer_));
+}
+
+void FullBodyTranscription::AddCosts() {
+  const FullBodySettings& s = task_.full_body;
+  TrackingCost tracking;
+  tracking.data = data_;
+  const int n = num_knots();
+  Eigen::MatrixXi inputs(18, n - 1);
+  for (int k = 1; k < n; ++k) {
+    tracking.knots.push_back(k);
+    tracking.weights.push_back(k == n - 1 ? s.weight_terminal : s.weight_configuration);
+    for (int r = 0; r < 18; ++r) inputs(r, k - 1) = q_index(k) + r;
+  }
+  program_.AddCostTerm(std::make_unique<KnotCostTerm<TrackingCost, 18>>(
+      "fb_tracking", sets_, inputs, std::move(tracking)));
+  Eigen::MatrixXi tau_inputs(12, num_intervals_);
+  for (int k = 0; k < num_intervals_; ++k) {
+    for (int r = 0; r < 12; ++r) tau_inputs(r, k) = tau_index(k) + r;
+  }
+  program_.AddCostTerm(std::make_unique<KnotCostTerm<TorqueCost, 12>>(
+      "fb_torque", sets_, tau_inputs, TorqueCost{s.weight_torque}));
+}
+
+Eigen::VectorXd FullBodyTranscription::Configuration(const Eigen::VectorXd& x, int k) const {
+  Eigen::VectorXd q =
+      ConfigurationFromKnot<double>(data_->reference_quaternion[k], x.segment<18>(q_index(k)), 0);
+  return q;
+}
+
+JointPlan FullBodyTranscription::PlanFromSolution(const Eigen::VectorXd& x) const {
+  const int n = num_knots();
+  const int nf = static_cast<int>(foot_frames_.size());
+  JointPlan plan;
+  plan.task = task_.name;
+  plan.dt = options_.dt;
+  plan.feet = task_.feet;
+  plan.q.resize(model_.nq, n);
+  plan.v.resize(model_.nv, n);
+  plan.joint_torques.resize(12, n);
+  plan.foot_positions.resize(3 * nf, n);
+  plan.foot_velocities.resize(3 * nf, n);
+  plan.contact_forces = Eigen::MatrixXd::Zero(3 * nf, n);
+  plan.posing_time = (num_intervals_ - pre_landing_) * options_.dt;
+  multibody::Data work(model_);
+  for (int k = 0; k < n; ++k) {
+    plan.q.col(k) = Configuration(x, k);
+    plan.v.col(k) = x.segment<18>(v_index(k));
+    plan.joint_torques.col(k) = x.segment<12>(tau_index(std::min(k, num_intervals_ - 1)));
+    // Feet relative to their hips in the base frame: kinematics with the base at the identity.
+    Eigen::VectorXd q_local = plan.q.col(k);
+    q_local.head<7>() << 0, 0, 0, 0, 0, 0, 1;
+    Eigen::VectorXd v_local = plan.v.col(k);
+    v_local.head<6>().setZero();
+    multibody::ForwardKinematics(model_, work, q_local, v_local);
+    multibody::UpdateFramePlacements(model_, work);
+    for (int f = 0; f < nf; ++f) {
+      const int hip = model_.FrameIndex(task_.feet[f] + "_hip");
+      plan.foot_positions.col(k).segment<3>(3 * f) =
+          work.oMf[foot_frames_[f]].translation() - work.oMf[hip].translation();
+      plan.foot_velocities.col(k).segment<3>(3 * f) =
+          multibody::FrameVelocity(model_, work, foot_frames_[f],
+                                   multibody::ReferenceFrame::kLocalWorldAligned)
+              .head<3>();
+      if (k < num_intervals_ && force_index(k, f) >= 0) {
+        plan.contact_forces.col(k).segment<3>(3 * f) = x.segment<3>(force_index(k, f));
+      }
+    }
+  }
+  return plan;
+}
+
+double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) const {
+  const JointPlan plan = PlanFromSolution(x);
+  multibody::Data work(model_);
+  multibody::Matrix6X<double> jacobian(6, model_.nv);
+  double worst = 0.0;
+  for (int k = 0; k < num_intervals_; ++k) {
+    const Eigen::VectorXd q = plan.q.col(k);
+    const Eigen::VectorXd v = plan.v.col(k);
+    const Eigen::VectorXd v_next = plan.v.col(k + 1);
+    const Eigen::VectorXd a = (v_next - v) / options_.dt;
+    Eigen::VectorXd residual = multibody::Rnea(model_, work, q, v, a);
+    residual.tail(12) -= plan.joint_torques.col(k);
+    for (int i = 0; i < 12; ++i) {
+      residual[6 + i] += data_->joint_damping * v_next[6 + i] +
+                         data_->joint_coulomb * std::tanh(v_next[6 + i] / data_->coulomb_smoothing);
+    }
+    multibody::ForwardKinematics(model_, work, q);
+    for (std::size_t f = 0; f < foot_frames_.size(); ++f) {
+      if (!InStance(k, static_cast<int>(f))) continue;
+      multibody::FrameJacobian(model_, work, foot_frames_[f],
+                               multibody::ReferenceFrame::kLocalWorldAligned, jacobian);
+      residual -= jacobian.topRows<3>().transpose() *
+                  plan.contact_forces.col(k).segment<3>(3 * static_cast<int>(f));
+    }
+    worst = std::max(worst, residual.lpNorm<Eigen::Infinity>());
+    const Eigen::VectorXd predicted = multibody::Integrate(model_, q, v_next, options_.dt);
+    worst = std::max(
+        worst,
+        multibody::Difference(model_, predicted, plan.q.col(k + 1)).lpNorm<Eigen::Infinity>());
+  }
+  return worst;
+}
+
+}  // namespace caper::opt

@@ -1,0 +1,60 @@
+#pragma once
+
+// The configuration update of the transcription, q_{k+1} = q_k ⊕ v_{k+1}·dt (the model's
+// Integrate: the SE(3) exponential of the body twist for the base, Euclidean for the joints),
+// in the knot coordinates of knot_configuration.h:
+//   p_{k+1} − p_k − R_k J_l(ω dt) ν dt = 0                       (base position, world),
+//   vee(skew(E)) = 0, E = Exp(−δ_{k+1}) · R_ref,k+1ᵀ R_ref,k · Exp(δ_k) · Exp(ω dt)   (orientation:
+//       the axis times sin of E's angle, zero at E = I; within one step |angle| << π, so this is
+//       the same condition as Log(E) = 0 with the same Jacobian there, and needs no atan2),
+//   q_j,k+1 − q_j,k − q̇_j,k+1 dt = 0,
+// with [ν; ω] the base part of v_{k+1} (body frame), R_k = R_ref,k Exp(δ_k) and J_l(φ) = J_r(−φ)
+// the left Jacobian of SO(3) (the translation part of the SE(3) exponential).
+// Inputs (54): [x_k (18); x_{k+1} (18); v_{k+1} (18)]. Output: 18.
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "framework/math/so3.h"
+#include "optimization/full_body/dynamics_residual.h"
+
+namespace caper::opt {
+
+struct IntegrationResidual {
+  static constexpr int kInputSize = 2 * kFbKnotSize + kFbVelocitySize;
+  static constexpr int kOutputSize = kFbKnotSize;
+
+  std::shared_ptr<const FullBodyKnotData> data;
+  std::vector<int> knots;  // k of each row block (couples k and k + 1)
+
+  template <class T>
+  void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
+                  Eigen::Matrix<T, kOutputSize, 1>& y) const {
+    const int k = knots[j];
+    const T dt(data->dt);
+    const Eigen::Matrix<T, 3, 1> p0 = x.template segment<3>(0);
+    const Eigen::Matrix<T, 3, 1> d0 = x.template segment<3>(3);
+    const Eigen::Matrix<T, 3, 1> p1 = x.template segment<3>(kFbKnotSize);
+    const Eigen::Matrix<T, 3, 1> d1 = x.template segment<3>(kFbKnotSize + 3);
+    const int iv = 2 * kFbKnotSize;
+    const Eigen::Matrix<T, 3, 1> nu = x.template segment<3>(iv) * dt;
+    const Eigen::Matrix<T, 3, 1> omega = x.template segment<3>(iv + 3) * dt;
+    const Eigen::Matrix<T, 3, 3> rk =
+        data->reference_rotation[k].template cast<T>() * math::Exp(d0);
+    y.template head<3>() =
+        p1 - p0 - rk * (math::RightJacobian(Eigen::Matrix<T, 3, 1>(-omega)) * nu);
+    const Eigen::Matrix3d relative_ref =
+        data->reference_rotation[k + 1].transpose() * data->reference_rotation[k];
+    const Eigen::Matrix<T, 3, 3> relative = math::Exp(Eigen::Matrix<T, 3, 1>(-d1)) *
+                                            relative_ref.template cast<T>() * math::Exp(d0) *
+                                            math::Exp(omega);
+    y.template segment<3>(3) = math::Vee(relative);
+    y.template tail<kFbJoints>() = x.template segment<kFbJoints>(kFbKnotSize + 6) -
+                                   x.template segment<kFbJoints>(6) -
+                                   x.template segment<kFbJoints>(iv + 6) * dt;
+  }
+};
+
+}  // namespace caper::opt

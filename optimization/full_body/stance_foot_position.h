@@ -1,0 +1,38 @@
+#pragma once
+
+// A stance foot held in place at position level: the world position of the foot frame's origin
+// (the centre of the foot sphere), bounded above and below by the same point (the contact point
+// plus the sphere radius along the terrain normal). Inputs: x_k (18). Output: 3 (m).
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "models/multibody/kinematics.h"
+#include "optimization/full_body/dynamics_residual.h"
+
+namespace caper::opt {
+
+struct StanceFootPosition {
+  static constexpr int kInputSize = kFbKnotSize;
+  static constexpr int kOutputSize = 3;
+
+  std::shared_ptr<const FullBodyKnotData> data;
+  std::vector<int> knots;        // k of each row block
+  std::vector<int> foot_frames;  // the foot of each row block
+
+  template <class T>
+  void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
+                  Eigen::Matrix<T, kOutputSize, 1>& y) const {
+    const multibody::Model& model = *data->model;
+    const multibody::VectorX<T> q =
+        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
+    multibody::ForwardKinematics(model, work, q);
+    const multibody::Frame& frame = model.frames[foot_frames[j]];
+    y = work.oMi[frame.body].ActPoint(frame.placement.translation().template cast<T>());
+  }
+};
+
+}  // namespace caper::opt

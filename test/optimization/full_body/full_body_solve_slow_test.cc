@@ -1,0 +1,76 @@
+#include "optimization/full_body/solve_full_body.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "models/a1/a1_parameters.h"
+#include "test/optimization/full_body/full_body_test_references.h"
+
+namespace caper::opt {
+namespace {
+
+using testing::A1Model;
+using testing::HopReference;
+using testing::HopTask;
+
+FullBodyOptions ReducedOptions() {
+  FullBodyOptions options;
+  options.dt = 0.02;
+  return options;
+}
+
+// Slow (about 50 s on the loaded 2-core machine: 410 Ipopt iterations). A reduced problem (dt = 20
+// ms, 16 intervals): a vertical hop. The optimized trajectory satisfies (4), the integration, and
+// every limit to 1e-6.
+TEST(FullBodySolveTest, VerticalHopSatisfiesDynamicsAndLimits) {
+  const multibody::Model model = A1Model();
+  const JumpTask task = HopTask(3);
+  FullBodyOptions options = ReducedOptions();
+  const FullBodyResult result =
+      SolveFullBody(model, task, HopReference(model, 0.16, 0.16), options);
+  ASSERT_TRUE(result.ok()) << ToString(result.solver.status) << " " << result.solver.backend_status
+                           << " viol " << result.solver.max_constraint_violation;
+  EXPECT_LE(result.solver.max_constraint_violation, 1e-6);
+  EXPECT_LE(result.max_dynamics_residual, 1e-6);
+  const JointPlan& plan = result.plan;
+  ASSERT_EQ(plan.num_knots(), 17);
+  const a1::A1Parameters a1;
+  const double tol = 1e-6;
+  for (int k = 0; k < plan.num_knots(); ++k) {
+    for (int j = 0; j < 12; ++j) {
+      const a1::JointRange& range = a1.JointRangeOf(j % 3);
+      EXPECT_GE(plan.q(7 + j, k), range.lower - tol);
+      EXPECT_LE(plan.q(7 + j, k), range.upper + tol);
+      EXPECT_LE(std::abs(plan.v(6 + j, k)), a1.max_joint_speed + tol);
+      EXPECT_LE(std::abs(plan.joint_torques(j, k)), a1.max_joint_torque + tol);
+    }
+    for (int f = 0; f < 4; ++f) {
+      const Eigen::Vector3d force = plan.contact_forces.col(k).segment<3>(3 * f);
+      if (k < 8) {
+        EXPECT_GE(force.z(), task.full_body.min_normal_force - tol);
+        EXPECT_LE(std::abs(force.x()), task.friction * force.z() + tol);
+        EXPECT_LE(std::abs(force.y()), task.friction * force.z() + tol);
+      } else {
+        EXPECT_EQ(force.norm(), 0.0);
+      }
+    }
+  }
+  EXPECT_LT(plan.v.col(0).norm(), tol);
+  // Pre-landing: joints at q_N^d and at rest over the last a = 3 knots.
+  const Eigen::VectorXd standing = a1.AllLegs(a1.standing_leg_pose);
+  for (int k = plan.num_knots() - 4; k < plan.num_knots(); ++k) {
+    EXPECT_LT((plan.q.col(k).tail(12) - standing).norm(), tol);
+    EXPECT_LT(plan.v.col(k).tail(12).norm(), tol);
+  }
+  EXPECT_NEAR(plan.posing_time, 13 * 0.02, 1e-12);
+  // It jumps: the base rises clearly above its start during the flight.
+  EXPECT_GT(plan.q.row(2).maxCoeff() - plan.q(2, 0), 0.05);
+  std::printf("hop: %d iterations, %.2f s (constraint values %.2f s, Jacobians %.2f s, %d calls)\n",
+              result.solver.iterations, result.solver.wall_time_s, result.evaluation.value_s,
+              result.evaluation.derivative_s, result.evaluation.derivative_calls);
+}
+
+}  // namespace
+}  // namespace caper::opt
