@@ -10,7 +10,8 @@ namespace caper::opt {
 /// What the full-body optimization reads from the SRB timing solution (or from a hand-made
 /// reference in tests): the phase durations T_i and stance feet, the body reference sampled in time
 /// (whole-body COM p and trunk rotation R, body to world), and where each foot touches the terrain
-/// at the start. SrbPlan converts to it (srb_reference.h).
+/// at the start. (A converter from SrbPlan is not written yet: fill it from the plan's durations,
+/// stance_feet, times, position, rotation and the first sample's foot_positions.)
 struct FullBodyReference {
   std::vector<std::string> feet;          // names, e.g. FR, FL, RR, RL
   std::vector<double> durations;          // T_i (s)
