@@ -1,8 +1,6 @@
 // Every shipped task at full size: solves, satisfies its constraints, re-integrates, and the
-// double flips really turn twice. ~20 s in all, so DISABLED_ in the default run: run with
-//   optimization_tests --gtest_also_run_disabled_tests --gtest_filter='*ShippedTask*'
-// (a *_slow_test.cc file would be the place, but caper_add_tests compares `kind STREQUAL slow`
-// unquoted, which dereferences the list of slow files and names both executables alike).
+// double flips really turn twice. Minutes in all (double_barrel_roll does not solve yet: see
+// RESULTS.md), so these are slow tests: `scripts/test --all` or `ctest -L slow` runs them.
 
 #include <cmath>
 #include <iostream>
@@ -19,9 +17,9 @@
 namespace caper::opt {
 namespace {
 
-class DISABLED_ShippedTaskTest : public ::testing::TestWithParam<std::string> {};
+class ShippedTaskTest : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(DISABLED_ShippedTaskTest, SolvesSatisfiesItsConstraintsAndReintegrates) {
+TEST_P(ShippedTaskTest, SolvesSatisfiesItsConstraintsAndReintegrates) {
   const JumpTask task = LoadTask(GetParam());
   const SrbPlan plan = SolveSrbTiming(task);
   std::cout << task.name << ": " << plan.report.backend_status << ", " << plan.report.iterations
@@ -47,7 +45,7 @@ TEST_P(DISABLED_ShippedTaskTest, SolvesSatisfiesItsConstraintsAndReintegrates) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTasks, DISABLED_ShippedTaskTest,
+INSTANTIATE_TEST_SUITE_P(AllTasks, ShippedTaskTest,
                          ::testing::ValuesIn(BuiltinTaskNames()));
 
 }  // namespace
