@@ -7,45 +7,28 @@
 
 #include <gtest/gtest.h>
 
+#include "test/support/allocation_counter.h"
+
 #include "framework/math/cubic_hermite_trajectory.h"
 #include "framework/math/piecewise_linear_trajectory.h"
 #include "framework/math/rotation_interpolation.h"
 #include "framework/math/rotation_trajectory.h"
 #include "framework/math/so3.h"
 
-namespace {
-bool g_counting = false;
-std::size_t g_allocations = 0;
-}  // namespace
-
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(size);
-}
-
 namespace caper::math {
 namespace {
 
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { g_counting = false; }
-  std::size_t count() const { return g_allocations; }
-};
+using test::AllocationCounter;
 
 TEST(NoAllocationTest, CounterSeesAllocations) {
-  std::size_t count = 0;
+  long count = 0;
   {
     AllocationCounter counter;
     Eigen::VectorXd v(100);
     v.setZero();
     count = counter.count();
   }
-  EXPECT_GE(count, 1u);
+  EXPECT_GE(count, 1);
 }
 
 TEST(NoAllocationTest, TrajectoryEvaluationIntoOutputsDoesNotAllocate) {
@@ -78,8 +61,8 @@ TEST(NoAllocationTest, TrajectoryEvaluationIntoOutputsDoesNotAllocate) {
     w_sum += Log(R) + RotationError(knots[1], R);
     R_sum += ExpTaylor4(w_sum) + GeodesicInterpolation(knots[0], R, 0.3) + RightJacobian(w_sum);
   }
-  const std::size_t count = counter.count();
-  EXPECT_EQ(count, 0u);
+  const long count = counter.count();
+  EXPECT_EQ(count, 0);
   EXPECT_TRUE(std::isfinite(sum + R_sum.sum() + w_sum.sum()));
 }
 

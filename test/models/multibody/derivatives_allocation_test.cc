@@ -9,43 +9,26 @@
 
 #include <gtest/gtest.h>
 
+#include "test/support/allocation_counter.h"
+
 #include "models/multibody/configuration.h"
 #include "models/multibody/derivatives.h"
 #include "test/models/multibody/test_models.h"
 
-namespace {
-bool g_counting = false;
-std::size_t g_allocations = 0;
-}  // namespace
-
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(size);
-}
-
 namespace caper::multibody {
 namespace {
 
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { g_counting = false; }
-  std::size_t count() const { return g_allocations; }
-};
+using test::AllocationCounter;
 
 TEST(DerivativesAllocation, CounterSeesAllocations) {
-  std::size_t count = 0;
+  long count = 0;
   {
     AllocationCounter counter;
     Eigen::VectorXd v(100);
     v.setZero();
     count = counter.count();
   }
-  EXPECT_GE(count, 1u);
+  EXPECT_GE(count, 1);
 }
 
 TEST(DerivativesAllocation, AnalyticDerivativesDoNotAllocate) {
@@ -56,7 +39,7 @@ TEST(DerivativesAllocation, AnalyticDerivativesDoNotAllocate) {
   const Eigen::VectorXd v = Eigen::VectorXd::Random(model.nv);
   const Eigen::VectorXd a = Eigen::VectorXd::Random(model.nv);
   double sum = 0;
-  std::size_t count = 0;
+  long count = 0;
   {
     AllocationCounter counter;
     for (int k = 0; k < 3; ++k) {
@@ -67,7 +50,7 @@ TEST(DerivativesAllocation, AnalyticDerivativesDoNotAllocate) {
     }
     count = counter.count();
   }
-  EXPECT_EQ(count, 0u);
+  EXPECT_EQ(count, 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 
