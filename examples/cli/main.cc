@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "examples/cli/model_command.h"
+#include "examples/cli/plan_command.h"
 #include "examples/cli/tasks_command.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   caper::cli::AddModelCommand(app);
   caper::cli::AddTasksCommand(app);
+  caper::cli::AddPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Error& e) {
