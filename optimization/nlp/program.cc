@@ -77,6 +77,26 @@ Program::Layout Program::MakeLayout(const std::string& block,
   return layout;
 }
 
+namespace {
+
+// Appends a block's local Hessian pattern to the program's, as global lower-triangle entries.
+void AppendHessianPattern(const std::string& what, const SparsityPattern& local,
+                          const std::vector<int>& to_global, SparsityPattern* hessian) {
+  const int local_size = static_cast<int>(to_global.size());
+  for (const Nonzero& nz : local) {
+    if (nz.row < 0 || nz.row >= local_size || nz.col < 0 || nz.col >= local_size) {
+      throw std::invalid_argument("program: " + what + " declares Hessian entry (" +
+                                  std::to_string(nz.row) + ", " + std::to_string(nz.col) +
+                                  ") outside its " + std::to_string(local_size) + " variables");
+    }
+    const int r = to_global[nz.row];
+    const int c = to_global[nz.col];
+    hessian->push_back({std::max(r, c), std::min(r, c)});
+  }
+}
+
+}  // namespace
+
 void Program::Build() {
   built_ = false;
   variable_offsets_.clear();
@@ -122,16 +142,7 @@ void Program::Build() {
       const SparsityPattern h = set->HessianPattern();
       block.hessian_offset = static_cast<int>(hessian.size());
       block.hessian_count = static_cast<int>(h.size());
-      for (const Nonzero& nz : h) {
-        if (nz.row < 0 || nz.row >= local_size || nz.col < 0 || nz.col >= local_size) {
-          throw std::invalid_argument("program: " + what + " declares Hessian entry (" +
-                                      std::to_string(nz.row) + ", " + std::to_string(nz.col) +
-                                      ") outside its " + std::to_string(local_size) + " variables");
-        }
-        const int r = block.layout.to_global[nz.row];
-        const int c = block.layout.to_global[nz.col];
-        hessian.push_back({std::max(r, c), std::min(r, c)});
-      }
+      AppendHessianPattern(what, h, block.layout.to_global, &hessian);
     }
     num_constraints_ += set->size();
     constraint_blocks_.push_back(std::move(block));
@@ -150,23 +161,13 @@ void Program::Build() {
     const std::string what = "cost term '" + term->name() + "'";
     CostBlock block;
     block.layout = MakeLayout(what, term->variable_sets());
-    const int local_size = static_cast<int>(block.layout.to_global.size());
     max_local = std::max(max_local, block.layout.to_global.size());
     if (!term->HasHessian()) has_exact_hessian_ = false;
     if (has_exact_hessian_) {
       const SparsityPattern h = term->HessianPattern();
       block.hessian_offset = static_cast<int>(hessian.size());
       block.hessian_count = static_cast<int>(h.size());
-      for (const Nonzero& nz : h) {
-        if (nz.row < 0 || nz.row >= local_size || nz.col < 0 || nz.col >= local_size) {
-          throw std::invalid_argument("program: " + what + " declares Hessian entry (" +
-                                      std::to_string(nz.row) + ", " + std::to_string(nz.col) +
-                                      ") outside its " + std::to_string(local_size) + " variables");
-        }
-        const int r = block.layout.to_global[nz.row];
-        const int c = block.layout.to_global[nz.col];
-        hessian.push_back({std::max(r, c), std::min(r, c)});
-      }
+      AppendHessianPattern(what, h, block.layout.to_global, &hessian);
     }
     cost_blocks_.push_back(std::move(block));
   }
