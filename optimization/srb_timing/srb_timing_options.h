@@ -35,6 +35,9 @@ struct SrbTimingOptions {
   SrbRotationUpdate rotation_update = SrbRotationUpdate::kMagnus;
   /// Overrides JumpTask::taylor_exponential when set.
   std::optional<bool> taylor_exponential;
+  /// The force term of the cost as ε_f Σ |f|² T_i/N_i (a per-second integral, see
+  /// IntervalForceCost) instead of eq. (2)'s per-knot ε_f Σ |f|².
+  bool force_cost_per_second = true;
   /// Rate of the resampled reference (Hz).
   double sample_rate_hz = 100.0;
 

@@ -135,6 +135,7 @@ void SrbTranscription::BuildGuess(const JumpTask& task) {
   // (the push), then s = c (t - t_a)² over the push (spin-up) and linear in the flight, with the
   // rate continuous at lift-off. Without a flight: linear over the whole motion.
   double push_start = 0.0, lift_off = total;
+  bool final_flight = false;  // the last phase is a flight after some stance
   {
     int last_flight = -1;
     for (size_t i = 0; i < task.phases.size(); ++i) {
@@ -145,6 +146,7 @@ void SrbTranscription::BuildGuess(const JumpTask& task) {
       for (int i = 0; i < last_flight; ++i) t0 += durations[i];
       lift_off = t0;
       push_start = t0 - durations[last_flight - 1];
+      final_flight = last_flight + 1 == static_cast<int>(task.phases.size());
     }
   }
   const double push = lift_off - push_start;
@@ -161,14 +163,42 @@ void SrbTranscription::BuildGuess(const JumpTask& task) {
   guess_w_.resize(3, n + 1);
   guess_R_.clear();
   reference_R_.clear();
+  // COM with a final flight: still over the start stance (its feet are fixed there), a push from
+  // rest over the last stance phase, then the ballistic arc from lift-off to the target. (A COM
+  // drifting linearly from start to target moved 0.3 m during stance with the feet fixed, and off a
+  // 0.9 m box it sank into the box: the terrain under the guess, which sets the clearance bounds,
+  // was then the wrong one.) The push moves the COM d toward the lift-off velocity v0, at most
+  // half the smallest workspace radius, so that the guess stays inside (2c).
+  const Eigen::Vector3d gravity = options_.model.gravity();
+  Eigen::Vector3d push_d = Eigen::Vector3d::Zero(), v0 = Eigen::Vector3d::Zero();
+  const bool ballistic = final_flight && push > 0.0 && fly > 0.0;
+  if (ballistic) {
+    const Eigen::Vector3d delta = task.target_position - task.start_position;
+    push_d = 0.5 * push * (delta / fly - 0.5 * fly * gravity) / (1.0 + 0.5 * push / fly);
+    double reach = kInf;
+    for (const FootWorkspace& w : workspaces_) reach = std::min(reach, 0.5 * w.radius);
+    if (push_d.norm() > reach) push_d *= reach / push_d.norm();
+    v0 = (delta - push_d) / fly - 0.5 * fly * gravity;
+  }
   for (int k = 0; k <= n; ++k) {
     const double t = guess_times_[k];
-    guess_p_.col(k) = task.start_position + drift * t;
-    guess_v_.col(k) = drift;
-    for (const auto& [a, b] : flights) {
-      if (t >= a && t <= b) {
-        guess_p_(2, k) += 0.5 * g * (t - a) * (b - t);
-        guess_v_(2, k) += 0.5 * g * (a + b - 2.0 * t);
+    if (ballistic) {
+      const double a = std::clamp((t - push_start) / push, 0.0, 1.0);
+      guess_p_.col(k) = task.start_position + a * a * push_d;
+      guess_v_.col(k) = 2.0 * a / push * push_d;
+      if (t > lift_off) {
+        const double tau = t - lift_off;
+        guess_p_.col(k) = task.start_position + push_d + tau * v0 + 0.5 * tau * tau * gravity;
+        guess_v_.col(k) = v0 + tau * gravity;
+      }
+    } else {
+      guess_p_.col(k) = task.start_position + drift * t;
+      guess_v_.col(k) = drift;
+      for (const auto& [a, b] : flights) {
+        if (t >= a && t <= b) {
+          guess_p_(2, k) += 0.5 * g * (t - a) * (b - t);
+          guess_v_(2, k) += 0.5 * g * (a + b - 2.0 * t);
+        }
       }
     }
     const auto [s, rate] = RotationProfile(t);
@@ -534,18 +564,26 @@ void SrbTranscription::AddCosts(const JumpTask& task) {
         SquaredNormCost{w.angular_velocity}, exact));
   }
   {
+    const bool per_second = options_.force_cost_per_second;
+    const int inputs = per_second ? 4 : 3;
     std::vector<std::vector<int>> cols;
+    IntervalForceCost integral{w.force * force_scale_ * force_scale_, {}};
     for (int k = 0; k < n; ++k) {
       for (int s = 0; s < nf; ++s) {
         if (force_index_[k][s] < 0) continue;
         std::vector<int> c;
         Append(c, force_index_[k][s], 3);
+        if (per_second) c.push_back(Tv(interval_phase_[k]));
         cols.push_back(c);
+        integral.inverse_knots.push_back(1.0 / phase_knots_[interval_phase_[k]]);
       }
     }
-    if (!cols.empty()) {
+    if (!cols.empty() && per_second) {
+      program_.AddCostTerm(std::make_unique<KnotCostTerm<IntervalForceCost, 4>>(
+          "srb_force_cost", set_names_, Columns(cols, inputs), std::move(integral), exact));
+    } else if (!cols.empty()) {
       program_.AddCostTerm(std::make_unique<KnotCostTerm<SquaredNormCost, 3>>(
-          "srb_force_cost", set_names_, Columns(cols, 3),
+          "srb_force_cost", set_names_, Columns(cols, inputs),
           SquaredNormCost{w.force * force_scale_ * force_scale_}, exact));
     }
   }

@@ -30,16 +30,20 @@ namespace caper::opt {
 /// f_max], swing clearance, COM height above the terrain (under the initial guess) +
 /// min_body_clearance; (2e) TranslationDefect (exact under held forces), MomentumDefect (exact),
 /// MomentumDefinition, WrenchSumConstraint; (2f) RotationIncrement and RotationStep; (2g) Σ T_i in
-/// [T_min, T_max]. Cost: Σ_{k>=1} ε_Ω |Ω_k|² + ε_R |log(R_ref,kᵀR_k)^∨|² + Σ ε_f |f|², R_ref,k =
-/// R_0 Exp(s_k φ). s_k spreads φ over the push and the flight at the initial durations: 0 until the
-/// last stance phase before the final flight, quadratic over that phase (spin-up), linear in the
-/// flight (the paper interpolates linearly over all knots, which makes the body turn while all feet
-/// stand). Stance feet are on a horizontal surface: their height is fixed at the terrain height (at
-/// the guessed position) + the foot radius; later runs keep x, y free. Swing feet are not
-/// variables.
+/// [T_min, T_max]. Cost: Σ_{k>=1} ε_Ω |Ω_k|² + ε_R |log(R_ref,kᵀR_k)^∨|² + Σ ε_f |f|² dt_k (per
+/// second, see IntervalForceCost; per knot as printed in (2) with !force_cost_per_second), R_ref,k
+/// = R_0 Exp(s_k φ). s_k spreads φ over the push and the flight at the initial durations: 0 until
+/// the last stance phase before the final flight, quadratic over that phase (spin-up), linear in
+/// the flight (the paper interpolates linearly over all knots, which makes the body turn while all
+/// feet stand). Stance feet are on a horizontal surface: their height is fixed at the terrain
+/// height (at the guessed position) + the foot radius; later runs keep x, y free. Swing feet are
+/// not variables.
 ///
-/// Initial guess: COM linear from start to target in time plus a ballistic arc over each flight
-/// phase, R_k = R_ref,k, Ω_k = φ ṡ_k, weight shared among stance feet, T_i = initial durations.
+/// Initial guess: with a final flight, the COM still over the start stance, a short push over the
+/// last stance phase and the ballistic arc from lift-off to the target (otherwise linear from start
+/// to target plus a ballistic arc over each flight phase); R_k = R_ref,k, Ω_k = φ ṡ_k, weight
+/// shared among stance feet, T_i = initial durations. The terrain under the guess sets the COM
+/// clearance and swing-clearance heights, so the guess must not cross a platform.
 class SrbTranscription {
  public:
   /// Throws std::invalid_argument on an inconsistent task (no phases, a phase with no knots or bad
