@@ -12,6 +12,7 @@
 //   A = Σ_s p_f^s × f^s are the interval's total force and its moment about the world origin, in
 //   the same scaled units (see WrenchSumConstraint).
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,10 @@ namespace caper::opt {
 struct TranslationDefect {
   static constexpr int kInputSize = 16;
   static constexpr int kOutputSize = 6;
+  // For PartialHessianKnotSet: every second derivative involves T_i; p_k, p_{k+1}, v_{k+1} are
+  // added linearly.
+  static constexpr std::array<int, 1> kHessianInputs = {15};
+  static constexpr std::array<int, 9> kLinearInputs = {0, 1, 2, 6, 7, 8, 9, 10, 11};
   std::vector<double> inverse_knots;
   double force_per_mass = 1.0;  // s / m
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -52,6 +57,9 @@ struct TranslationDefect {
 struct MomentumDefect {
   static constexpr int kInputSize = 19;
   static constexpr int kOutputSize = 3;
+  // Every second derivative involves F or T_i; L_k, L_{k+1} are added linearly.
+  static constexpr std::array<int, 4> kHessianInputs = {9, 10, 11, 18};
+  static constexpr std::array<int, 6> kLinearInputs = {0, 1, 2, 3, 4, 5};
   std::vector<double> inverse_knots;
   double force_scale = 1.0;
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -76,6 +84,9 @@ struct MomentumDefect {
 struct MomentumDefinition {
   static constexpr int kInputSize = 15;
   static constexpr int kOutputSize = 3;
+  // Bilinear in R and Ω; L is added linearly.
+  static constexpr std::array<int, 3> kHessianInputs = {9, 10, 11};
+  static constexpr std::array<int, 3> kLinearInputs = {12, 13, 14};
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();
 
   template <class T>
@@ -101,6 +112,9 @@ struct MomentumDefinition {
 struct RotationIncrement {
   static constexpr int kInputSize = 10;
   static constexpr int kOutputSize = 3;
+  // Every second derivative involves Ω_k or T_i (dt Ω, dt² Ω_k × Ω_{k+1}); θ is linear.
+  static constexpr std::array<int, 4> kHessianInputs = {3, 4, 5, 9};
+  static constexpr std::array<int, 3> kLinearInputs = {0, 1, 2};
   std::vector<double> inverse_knots;
   double weight_start = 0.5;         // c_k
   double weight_end = 0.5;           // c_{k+1}
@@ -125,6 +139,9 @@ struct RotationIncrement {
 struct RotationStep {
   static constexpr int kInputSize = 21;
   static constexpr int kOutputSize = 9;
+  // R_k Exp(θ) is linear in R_k for fixed θ; R_{k+1} is added linearly.
+  static constexpr std::array<int, 3> kHessianInputs = {18, 19, 20};
+  static constexpr std::array<int, 9> kLinearInputs = {9, 10, 11, 12, 13, 14, 15, 16, 17};
   bool taylor = false;
 
   template <class T>

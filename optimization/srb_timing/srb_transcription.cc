@@ -9,6 +9,7 @@
 #include "framework/math/so3.h"
 #include "optimization/nlp/knot_constraint_set.h"
 #include "optimization/nlp/knot_cost_term.h"
+#include "optimization/srb_timing/partial_hessian_knot_set.h"
 #include "optimization/srb_timing/srb_contact_functions.h"
 #include "optimization/srb_timing/srb_cost_functions.h"
 #include "optimization/srb_timing/srb_dynamics_functions.h"
@@ -420,11 +421,11 @@ void SrbTranscription::AddConstraints(const JumpTask& task) {
       m.push_back(Tv(interval_phase_[k]));
     }
     TranslationDefect translation{inverse_knots, force_scale_ / model.mass(), model.gravity()};
-    program_.AddConstraintSet(MakeKnotConstraintSet("srb_translation", set_names_,
-                                                    Columns(cols, 16), translation, exact));
+    program_.AddConstraintSet(MakePartialHessianKnotSet("srb_translation", set_names_,
+                                                        Columns(cols, 16), translation, exact));
     MomentumDefect momentum{inverse_knots, force_scale_, model.gravity()};
-    program_.AddConstraintSet(MakeKnotConstraintSet("srb_momentum_step", set_names_,
-                                                    Columns(mcols, 19), momentum, exact));
+    program_.AddConstraintSet(MakePartialHessianKnotSet("srb_momentum_step", set_names_,
+                                                        Columns(mcols, 19), momentum, exact));
   }
   // Momentum definition at every knot.
   {
@@ -434,9 +435,9 @@ void SrbTranscription::AddConstraints(const JumpTask& task) {
       Append(cols[k], W(k), 3);
       Append(cols[k], L(k), 3);
     }
-    program_.AddConstraintSet(MakeKnotConstraintSet("srb_momentum_definition", set_names_,
-                                                    Columns(cols, 15),
-                                                    MomentumDefinition{model.inertia()}, exact));
+    program_.AddConstraintSet(
+        MakePartialHessianKnotSet("srb_momentum_definition", set_names_, Columns(cols, 15),
+                                  MomentumDefinition{model.inertia()}, exact));
   }
   // (2f), through the rotation increments.
   {
@@ -457,9 +458,9 @@ void SrbTranscription::AddConstraints(const JumpTask& task) {
       increment.weight_start = 1.0;
       increment.weight_end = 0.0;
     }
-    program_.AddConstraintSet(MakeKnotConstraintSet("srb_rotation_increment", set_names_,
-                                                    Columns(icols, 10), increment, exact));
-    program_.AddConstraintSet(MakeKnotConstraintSet(
+    program_.AddConstraintSet(MakePartialHessianKnotSet("srb_rotation_increment", set_names_,
+                                                        Columns(icols, 10), increment, exact));
+    program_.AddConstraintSet(MakePartialHessianKnotSet(
         "srb_rotation_step", set_names_, Columns(cols, 21), RotationStep{taylor_}, exact));
   }
   // (2b) final orientation.
