@@ -12,3 +12,14 @@ target_compile_definitions(models_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>"
 target_link_libraries(models_tests PRIVATE nlohmann_json::nlohmann_json)
 caper_add_tests(systems_tests DIRS systems/controllers systems/planners systems/plant
                 DEPS caper_systems)
+
+# The report: synthetic run directories written by the tests; the browser test runs headless
+# Chromium through the node script and npm packages in the build tree (report/CMakeLists.txt).
+# zlib decodes the PNGs to check they are not blank.
+find_package(ZLIB REQUIRED)
+caper_add_tests(report_tests DIRS report DEPS caper_report caper_models)
+target_sources(report_tests PRIVATE report/synthetic_run.cc report/png_check.cc)
+add_dependencies(report_tests caper)
+target_compile_definitions(report_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>"
+                                                CAPER_REPORT_WEB_DIR="${CAPER_REPORT_WEB_DIR}")
+target_link_libraries(report_tests PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

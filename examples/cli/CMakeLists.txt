@@ -3,3 +3,6 @@ add_executable(caper main.cc model_command.cc tasks_command.cc plan_command.cc)
 target_link_libraries(caper PRIVATE caper_models caper_optimization CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 caper_set_warnings(caper)
+# `caper report DIR` (report_command.cc) writes through caper_report (report/).
+target_sources(caper PRIVATE report_command.cc)
+target_link_libraries(caper PRIVATE caper_report)

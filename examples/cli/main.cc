@@ -5,6 +5,7 @@
 
 #include "examples/cli/model_command.h"
 #include "examples/cli/plan_command.h"
+#include "examples/cli/report_command.h"
 #include "examples/cli/tasks_command.h"
 
 int main(int argc, char** argv) {
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   caper::cli::AddModelCommand(app);
   caper::cli::AddTasksCommand(app);
   caper::cli::AddPlanCommand(app);
+  caper::cli::AddReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Error& e) {

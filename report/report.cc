@@ -1,0 +1,79 @@
+#include "report/report.h"
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "models/a1/a1_parameters.h"
+#include "models/multibody/urdf_parser.h"
+#include "report/gnuplot_writer.h"
+#include "report/html_page.h"
+#include "report/plot_set.h"
+#include "report/replay_frames.h"
+#include "report/run_data.h"
+#include "report/snapshot_strip.h"
+
+namespace caper::report {
+namespace fs = std::filesystem;
+
+namespace {
+
+void WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+}
+
+}  // namespace
+
+ReportResult WriteReport(const std::string& run_dir, const ReportOptions& options) {
+  const RunData run = LoadRun(run_dir);
+  const PlotSet plots = BuildPlotSet(run);
+  const RunPeaks peaks = ComputePeaks(run);
+  ReportResult result;
+  result.verdict = JudgeRun(run, peaks);
+
+  std::unique_ptr<ReplayFrames> frames;
+  if (run.state && run.state->rows() > 0) {
+    const multibody::Model model =
+        multibody::ModelFromUrdfFile(options.urdf.empty() ? a1::A1UrdfPath() : options.urdf);
+    frames =
+        std::make_unique<ReplayFrames>(ComputeReplayFrames(model, run, options.replay_rate_hz));
+  }
+
+  const fs::path plots_dir = fs::path(run_dir) / "plots";
+  std::vector<std::string> png_names;
+  if (options.png) {
+    for (const std::string& group : plots.Groups()) png_names.push_back("plots/" + group + ".png");
+    if (frames) png_names.push_back("plots/snapshots.png");
+  }
+  if (options.html) {
+    const fs::path html = fs::path(run_dir) / "report.html";
+    WriteFile(html, RenderHtmlPage(run, plots, frames.get(), peaks, result.verdict, png_names));
+    result.html_path = html.string();
+  }
+  if (options.png && !png_names.empty()) {
+    fs::create_directories(plots_dir);
+    std::vector<std::string> scripts;
+    if (!plots.empty()) {
+      scripts.push_back((plots_dir / "plots.gp").string());
+      WriteFile(scripts.back(), PlotsScript(plots, run.task, plots_dir.string()));
+    }
+    if (frames) {
+      SnapshotStripOptions strip;
+      strip.count = options.snapshots;
+      scripts.push_back((plots_dir / "snapshots.gp").string());
+      WriteFile(scripts.back(),
+                SnapshotStripScript(*frames, run, (plots_dir / "snapshots.png").string(), strip));
+    }
+    RunGnuplot(options.gnuplot, scripts);
+    for (const std::string& name : png_names) {
+      result.png_paths.push_back((fs::path(run_dir) / name).string());
+    }
+  }
+  return result;
+}
+
+}  // namespace caper::report

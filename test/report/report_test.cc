@@ -1,0 +1,170 @@
+#include "report/report.h"
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "report/report_input_error.h"
+#include "test/report/png_check.h"
+#include "test/report/synthetic_run.h"
+
+namespace caper::report {
+namespace {
+namespace fs = std::filesystem;
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(ReportTest, WritesHtmlAndNonBlankPngs) {
+  const std::string dir = testing::FreshTestDir();
+  testing::WriteSyntheticRun(dir);
+  const ReportResult result = WriteReport(dir);
+  EXPECT_EQ(result.verdict.level, "ok") << result.verdict.headline;
+  ASSERT_TRUE(fs::exists(result.html_path));
+  const std::string html = ReadAll(result.html_path);
+  EXPECT_GT(html.size(), 300'000u);  // three.js and uPlot are inlined
+  EXPECT_NE(html.find("data-verdict=\"ok\""), std::string::npos);
+  EXPECT_NE(html.find("Jump succeeded: landed 0.021 m from the target"), std::string::npos);
+  EXPECT_NE(html.find("synthetic_hop"), std::string::npos);
+  // The description's "<" is escaped in the summary and in the JSON data block.
+  EXPECT_EQ(html.find("<not a simulation>"), std::string::npos);
+  // Nothing to fetch: no external script, stylesheet or image.
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("href=\"http"), std::string::npos);
+
+  const std::vector<std::string> expected{"com",    "orientation", "joints", "torques",
+                                          "speeds", "forces",      "mode",   "snapshots"};
+  ASSERT_EQ(result.png_paths.size(), expected.size());
+  for (const std::string& name : expected) {
+    const std::string path = (fs::path(dir) / "plots" / (name + ".png")).string();
+    ASSERT_TRUE(fs::exists(path)) << path;
+    EXPECT_GT(fs::file_size(path), 10'000u) << path;
+    const testing::PngStats png = testing::AnalyzePng(path);
+    ASSERT_TRUE(png.ok) << path << ": " << png.error;
+    EXPECT_GE(png.width, 600) << path;
+    EXPECT_GE(png.height, 150) << path;
+    EXPECT_GT(png.ink_fraction, 0.02) << path;  // curves, axes, text: not a blank canvas
+    EXPECT_GT(png.distinct_colors, 20) << path;
+  }
+  // The strip holds 8 panels side by side.
+  const testing::PngStats strip = testing::AnalyzePng(fs::path(dir) / "plots" / "snapshots.png");
+  EXPECT_GT(strip.width, 4 * strip.height);
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "plots" / "plots.gp"));
+}
+
+TEST(ReportTest, LimitViolationStandsOut) {
+  const std::string dir = testing::FreshTestDir();
+  testing::SyntheticRunOptions options;
+  options.peak_torque_nm = 41.0;
+  testing::WriteSyntheticRun(dir, options);
+  ReportOptions report;
+  report.png = false;
+  const ReportResult result = WriteReport(dir, report);
+  EXPECT_EQ(result.verdict.level, "warn");
+  const std::string html = ReadAll(result.html_path);
+  EXPECT_NE(html.find("class=\"violation\""), std::string::npos);
+  EXPECT_NE(html.find("exceeds the limit 33.50 N·m"), std::string::npos);
+  EXPECT_TRUE(result.png_paths.empty());
+}
+
+TEST(ReportTest, FailedPlanStillRendersAndShowsTheFailure) {
+  const std::string dir = testing::FreshTestDir();
+  testing::SyntheticRunOptions options;
+  options.write_logs = false;
+  testing::WriteSyntheticRun(dir, options);
+  nlohmann::json summary = testing::SyntheticSummary(options);
+  summary["srb"]["status"] = "infeasible (Ipopt: Infeasible_Problem_Detected)";
+  summary.erase("full_body");
+  summary.erase("simulation");
+  std::ofstream(fs::path(dir) / "summary.json") << summary.dump();
+  const ReportResult result = WriteReport(dir);
+  EXPECT_EQ(result.verdict.level, "failed");
+  EXPECT_TRUE(result.png_paths.empty());  // nothing was logged, so nothing to plot
+  const std::string html = ReadAll(result.html_path);
+  EXPECT_NE(html.find("class=\"banner failed\""), std::string::npos);
+  EXPECT_NE(html.find("Run FAILED: SRB contact-timing optimization failed: infeasible"),
+            std::string::npos);
+  EXPECT_NE(html.find("Closed-loop simulation: did not run"), std::string::npos);
+}
+
+TEST(ReportTest, FailedSimulationQuotesItsReason) {
+  const std::string dir = testing::FreshTestDir();
+  testing::SyntheticRunOptions options;
+  options.success = false;
+  testing::WriteSyntheticRun(dir, options);
+  ReportOptions report;
+  report.png = false;
+  const ReportResult result = WriteReport(dir, report);
+  EXPECT_EQ(result.verdict.level, "failed");
+  EXPECT_EQ(result.verdict.headline,
+            "Run FAILED: Simulation failed: the trunk hit the ground at t = 0.71 s");
+  const std::string html = ReadAll(result.html_path);
+  EXPECT_NE(html.find("the trunk hit the ground at t = 0.71 s"), std::string::npos);
+}
+
+std::string InputError(const std::string& dir) {
+  try {
+    WriteReport(dir);
+  } catch (const ReportInputError& e) {
+    return e.what();
+  }
+  return "(no ReportInputError)";
+}
+
+TEST(ReportTest, BadInputIsOneLineNamingFileAndColumn) {
+  const std::string dir = testing::FreshTestDir();
+  EXPECT_EQ(InputError(dir + "/missing"), dir + "/missing: not a run directory");
+  EXPECT_NE(InputError(dir).find("summary.json: missing"), std::string::npos);
+  std::ofstream(fs::path(dir) / "summary.json") << "{\"task\": \"x\", ";
+  EXPECT_NE(InputError(dir).find("summary.json: not valid JSON"), std::string::npos);
+  std::ofstream(fs::path(dir) / "summary.json") << "{\"task\": \"x\", \"joints\": 3}";
+  EXPECT_NE(InputError(dir).find("'joints' is not a non-empty list"), std::string::npos);
+
+  testing::WriteSyntheticRun(dir);
+  // Rename one column of state.csv's header.
+  const fs::path state = fs::path(dir) / "state.csv";
+  std::string text = ReadAll(state.string());
+  text.replace(text.find(",FR_thigh,"), 10, ",FR_thigk,");
+  std::ofstream(state) << text;
+  const std::string error = InputError(dir);
+  EXPECT_NE(error.find("state.csv: no column 'FR_thigh'"), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos);
+}
+
+// `caper report` itself: exit codes and one-line errors.
+int RunCli(const std::string& arguments, std::string* err) {
+  const std::string err_file = testing::FreshTestDir("_stderr") + "/err.txt";
+  const std::string command =
+      std::string(CAPER_CLI) + " report " + arguments + " >/dev/null 2>" + err_file;
+  const int status = std::system(command.c_str());
+  *err = ReadAll(err_file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(ReportTest, CliExitCodes) {
+  const std::string dir = testing::FreshTestDir();
+  std::string err;
+  EXPECT_EQ(RunCli(dir + "/nope", &err), 2);
+  EXPECT_EQ(err, "caper report: " + dir + "/nope: not a run directory\n");
+  std::ofstream(fs::path(dir) / "summary.json") << "[1, 2";
+  EXPECT_EQ(RunCli(dir, &err), 2);
+  EXPECT_NE(err.find("summary.json: not valid JSON"), std::string::npos);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1);
+
+  testing::WriteSyntheticRun(dir);
+  EXPECT_EQ(RunCli(dir + " --no-png", &err), 0) << err;
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "report.html"));
+  EXPECT_NE(RunCli(dir + " --snapshots 0", &err), 0) << err;  // rejected by CLI11's range check
+}
+
+}  // namespace
+}  // namespace caper::report
