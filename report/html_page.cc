@@ -238,6 +238,7 @@ json ReplayJson(const ReplayFrames& frames) {
     for (const Eigen::Vector3d& v : points) p.push_back({Round(v.x()), Round(v.y()), Round(v.z())});
     return p;
   };
+  out["camera_azimuth_deg"] = frames.SideOnAzimuthDeg();
   out["base_path"] = path(frames.base_path);
   out["ref_path"] = path(frames.ref_path);
   return out;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -26,6 +27,17 @@ Eigen::Vector3d ReplayFrames::Position(int frame, int shape) const {
 Eigen::Matrix3d ReplayFrames::Rotation(int frame, int shape) const {
   const double* p = &poses[(static_cast<std::size_t>(frame) * shapes.size() + shape) * 7];
   return Eigen::Quaterniond(p[6], p[3], p[4], p[5]).toRotationMatrix();
+}
+
+double ReplayFrames::SideOnAzimuthDeg() const {
+  if (base_path.size() < 2) return -70.0;
+  const Eigen::Vector3d travel = base_path.back() - base_path.front();
+  if (travel.head<2>().norm() < 0.05) return -70.0;
+  // Keep the camera on the -y side for travel along +-x, so forward jumps read left to right.
+  double heading = std::atan2(travel.y(), travel.x()) * 180.0 / std::numbers::pi;
+  if (heading > 90.0) heading -= 180.0;
+  if (heading < -90.0) heading += 180.0;
+  return heading - 90.0 + 20.0;
 }
 
 namespace {

@@ -32,6 +32,9 @@ struct ReplayFrames {
   std::vector<Eigen::Vector3d> ref_path;   ///< SRB reference position per frame, if logged
 
   int num_frames() const { return static_cast<int>(times.size()); }
+  /// A camera azimuth (deg about world z, from +x; -90 looks from -y) that sees the base's
+  /// horizontal travel side-on, turned 20 deg towards the front; -70 when it travels < 5 cm.
+  double SideOnAzimuthDeg() const;
   /// The world position of shape `shape` at frame `frame`.
   Eigen::Vector3d Position(int frame, int shape) const;
   /// The world orientation (body to world) of shape `shape` at frame `frame`.

@@ -105,7 +105,9 @@ std::string SnapshotStripScript(const ReplayFrames& frames, const RunData& run,
                                 const std::string& png_path, const SnapshotStripOptions& options) {
   if (frames.num_frames() == 0) throw std::invalid_argument("SnapshotStripScript: no frames");
   if (options.count < 1) throw std::invalid_argument("SnapshotStripScript: count must be >= 1");
-  const Camera camera(options.azimuth_deg, options.elevation_deg);
+  const Camera camera(
+      std::isnan(options.azimuth_deg) ? frames.SideOnAzimuthDeg() : options.azimuth_deg,
+      options.elevation_deg);
   const int count = std::min(options.count, frames.num_frames());
 
   // The world window shared by every panel: the robot's travel with a margin, and the platforms.

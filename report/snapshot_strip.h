@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "report/replay_frames.h"
@@ -8,8 +9,9 @@
 namespace caper::report {
 
 struct SnapshotStripOptions {
-  int count = 8;                ///< instants, evenly spaced from the first frame to the last
-  double azimuth_deg = -70.0;   ///< camera direction about world z, from +x (-90: from -y)
+  int count = 8;  ///< instants, evenly spaced from the first frame to the last
+  /// Camera direction about world z, from +x (-90: from -y); NaN: frames.SideOnAzimuthDeg().
+  double azimuth_deg = std::numeric_limits<double>::quiet_NaN();
   double elevation_deg = 14.0;  ///< camera height above the horizon
   int panel_width_px = 320;
 };

@@ -165,7 +165,10 @@ export function initReplay(container, data, state, onTime) {
     controls = new OrbitControls(camera, renderer.domElement);
   }
   const base0 = new THREE.Vector3(replay.poses[0], replay.poses[1], replay.poses[2]);
-  camera.position.set(base0.x + 0.6, base0.y - 1.6, base0.z + 0.6);
+  // Side-on to the jump's travel (computed with the frames in C++), a little from above.
+  const azimuth = ((replay.camera_azimuth_deg ?? -70) * Math.PI) / 180;
+  camera.position.set(base0.x + 1.7 * Math.cos(azimuth), base0.y + 1.7 * Math.sin(azimuth),
+    base0.z + 0.6);
   if (controls) {
     controls.target.copy(base0);
     controls.update();
