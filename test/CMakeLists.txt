@@ -10,6 +10,10 @@ caper_add_tests(optimization_tests DIRS optimization/nlp optimization/qp optimiz
 add_dependencies(models_tests caper)
 target_compile_definitions(models_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
 target_link_libraries(models_tests PRIVATE nlohmann_json::nlohmann_json)
+# `caper plan` and `caper tasks` likewise (test/optimization/srb_timing/plan_cli_test.cc).
+add_dependencies(optimization_tests caper)
+target_compile_definitions(optimization_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
+target_link_libraries(optimization_tests PRIVATE nlohmann_json::nlohmann_json)
 caper_add_tests(systems_tests DIRS systems/controllers systems/planners systems/plant
                 DEPS caper_systems)
 

@@ -27,6 +27,16 @@ struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// "ok" for a plan that may be used, else why not: the solver's status ("infeasible", ...), or
+// for a converged solve the check that failed.
+std::string StatusWord(const opt::SrbSolveReport& r) {
+  if (r.success) return "ok";
+  const bool converged =
+      r.status == opt::SolverStatus::kSolved || r.status == opt::SolverStatus::kAcceptable;
+  if (!converged) return opt::ToString(r.status);
+  return r.so3_ok ? "constraint_violation" : "so3_check_failed";
+}
+
 int Run(const PlanOptions& options) {
   opt::JumpTask task;
   try {
@@ -53,7 +63,8 @@ int Run(const PlanOptions& options) {
   if (options.json) {
     nlohmann::ordered_json out;
     out["task"] = task.name;
-    out["status"] = r.backend_status;
+    out["status"] = StatusWord(r);
+    out["backend_status"] = r.backend_status;
     out["success"] = r.success;
     out["timings_s"] = plan.durations;
     out["total_time_s"] = plan.total_time();
