@@ -291,11 +291,14 @@ std::string RenderHtmlPage(const RunData& run, const PlotSet& plots, const Repla
                            const RunPeaks& peaks, const RunVerdict& verdict,
                            const std::vector<std::string>& png_files) {
   std::string body = SummaryHtml(run, peaks, verdict);
-  body += "<h2>Replay</h2>\n<div class=\"layout\"><div id=\"replay\"></div></div>\n";
-  body +=
-      "<p class=\"note\">Drag to orbit, scroll to zoom; click a plot to jump the replay "
-      "there. Green outline: the target pose; dashed green: the SRB reference path.</p>\n";
-  body += "<h2>Plots</h2>\n<div id=\"plots\"></div>\n";
+  // The replay and the plots side by side on a wide screen (the replay stays in view while the
+  // plots scroll), one above the other on a narrow one.
+  body += "<h2>Replay and plots</h2>\n";
+  body += "<p class=\"note\">Drag to orbit, scroll to zoom; click a plot to move the replay "
+          "there. Green outline: the target pose; dashed green: the SRB reference path; grey: "
+          "the base as simulated; orange arrows: contact forces.</p>\n";
+  body += "<div class=\"layout\"><div id=\"replay\"></div>";
+  body += "<div id=\"plots\"></div></div>\n";
   if (!png_files.empty()) {
     body += "<p class=\"note\">The same plots as PNG (gnuplot):";
     for (const std::string& f : png_files) body += " " + EscapeHtml(f);

@@ -17,7 +17,7 @@ function argument(name, fallback) {
 const chromium = argument('--chromium', '/usr/bin/chromium');
 const page_path = path.resolve(argument('--page', 'report.html'));
 const screenshot = argument('--screenshot', '');
-const play_ms = Number(argument('--play-ms', '1200'));
+const play_ms = Number(argument('--play-ms', '800'));
 
 const result = {
   ok: false, console_errors: [], page_errors: [], blocked_requests: [], webgl: false,
@@ -36,6 +36,7 @@ try {
       '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
       // Network off: no proxy answers and no host resolves; requests are also intercepted below.
       '--proxy-server=127.0.0.1:9', '--host-resolver-rules=MAP * ~NOTFOUND',
+      '--disable-dev-shm-usage',  // containers often have a small /dev/shm
       '--no-first-run', '--no-default-browser-check', '--disable-extensions',
       '--window-size=1400,1800',
     ],
