@@ -161,6 +161,15 @@ TEST(ReportTest, CliExitCodes) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1);
 
   testing::WriteSyntheticRun(dir);
+  const fs::path torque = fs::path(dir) / "torque.csv";
+  const std::string good = ReadAll(torque.string());
+  std::string bad = good;
+  bad.replace(bad.find("RL_calf"), 7, "RL_knee");
+  std::ofstream(torque) << bad;
+  EXPECT_EQ(RunCli(dir, &err), 2);
+  EXPECT_NE(err.find("torque.csv: no column 'RL_calf'"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  std::ofstream(torque) << good;
   EXPECT_EQ(RunCli(dir + " --no-png", &err), 0) << err;
   EXPECT_TRUE(fs::exists(fs::path(dir) / "report.html"));
   EXPECT_NE(RunCli(dir + " --snapshots 0", &err), 0) << err;  // rejected by CLI11's range check
