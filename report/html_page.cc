@@ -294,9 +294,10 @@ std::string RenderHtmlPage(const RunData& run, const PlotSet& plots, const Repla
   // The replay and the plots side by side on a wide screen (the replay stays in view while the
   // plots scroll), one above the other on a narrow one.
   body += "<h2>Replay and plots</h2>\n";
-  body += "<p class=\"note\">Drag to orbit, scroll to zoom; click a plot to move the replay "
-          "there. Green outline: the target pose; dashed green: the SRB reference path; grey: "
-          "the base as simulated; orange arrows: contact forces.</p>\n";
+  body +=
+      "<p class=\"note\">Drag to orbit, scroll to zoom; click a plot to move the replay "
+      "there. Green outline: the target pose; dashed green: the SRB reference path; grey: "
+      "the base as simulated; orange arrows: contact forces.</p>\n";
   body += "<div class=\"layout\"><div id=\"replay\"></div>";
   body += "<div id=\"plots\"></div></div>\n";
   if (!png_files.empty()) {
