@@ -16,6 +16,15 @@ option(CAPER_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
 option(CAPER_BUILD_TESTS "Build the tests" ON)
 option(CAPER_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
+# ccache (a Debian package scripts/install-deps installs) when present: the template-heavy
+# dynamics and AutoDiff units dominate a rebuild, and on a 2-core machine a cache hit is minutes.
+# The base directory makes hits survive a fresh clone in another folder.
+find_program(CAPER_CCACHE ccache)
+if(CAPER_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+                                  CCACHE_NOHASHDIR=1 ${CAPER_CCACHE})
+endif()
+
 include(cmake/CaperDependencies.cmake)
 include(cmake/CaperTargets.cmake)
 

@@ -11,3 +11,8 @@ endforeach()
 add_executable(bench_srb_timing bench_srb_timing.cc)
 target_link_libraries(bench_srb_timing PRIVATE caper_optimization)
 caper_set_warnings(bench_srb_timing)
+
+# Full-body optimization: a plain timing program over the shipped tasks.
+add_executable(bench_full_body bench_full_body.cc)
+target_link_libraries(bench_full_body PRIVATE caper_optimization)
+caper_set_warnings(bench_full_body)

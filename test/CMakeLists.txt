@@ -5,7 +5,8 @@ caper_add_tests(framework_tests DIRS framework/core framework/primitives framewo
 caper_add_tests(models_tests DIRS models/multibody models/srb models/contact models/a1
                 DEPS caper_models caper_framework)
 caper_add_tests(optimization_tests DIRS optimization/nlp optimization/qp optimization/srb_timing
-                optimization/full_body optimization/jump_task DEPS caper_optimization)
+                optimization/full_body optimization/jump_task optimization/plan_io
+                DEPS caper_optimization)
 # The caper CLI's model command is tested by running the built binary.
 add_dependencies(models_tests caper)
 target_compile_definitions(models_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
@@ -15,6 +16,7 @@ add_dependencies(optimization_tests caper)
 target_compile_definitions(optimization_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
 target_link_libraries(optimization_tests PRIVATE nlohmann_json::nlohmann_json)
 caper_add_tests(systems_tests DIRS systems/controllers systems/planners systems/plant
+                systems/pipeline
                 DEPS caper_systems)
 
 # The report: synthetic run directories written by the tests; the browser test runs headless

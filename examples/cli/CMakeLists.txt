@@ -1,6 +1,7 @@
 # The `caper` command-line tool: one subcommand per file (model_command.cc, ...).
-add_executable(caper main.cc model_command.cc tasks_command.cc plan_command.cc)
-target_link_libraries(caper PRIVATE caper_models caper_optimization CLI11::CLI11
+add_executable(caper main.cc model_command.cc tasks_command.cc plan_command.cc jump_run.cc
+                     run_command.cc)
+target_link_libraries(caper PRIVATE caper_models caper_optimization caper_systems CLI11::CLI11
                                     nlohmann_json::nlohmann_json)
 caper_set_warnings(caper)
 # `caper report DIR` (report_command.cc) writes through caper_report (report/).

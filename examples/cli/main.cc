@@ -6,6 +6,7 @@
 #include "examples/cli/model_command.h"
 #include "examples/cli/plan_command.h"
 #include "examples/cli/report_command.h"
+#include "examples/cli/run_command.h"
 #include "examples/cli/tasks_command.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,9 @@ int main(int argc, char** argv) {
   caper::cli::AddModelCommand(app);
   caper::cli::AddTasksCommand(app);
   caper::cli::AddPlanCommand(app);
+  caper::cli::AddOptimizeCommand(app);
+  caper::cli::AddRunCommand(app);
+  caper::cli::AddSimulateCommand(app);
   caper::cli::AddReportCommand(app);
   try {
     app.parse(argc, argv);

@@ -15,6 +15,9 @@ struct FullBodyOptions {
     s.constraint_tolerance = 1e-6;
     s.max_iterations = 1000;
     s.hessian = HessianMode::kLimitedMemory;
+    // No bound relaxation: Ipopt's default (1e-8 relative) lets joint speeds sit just past their
+    // limits, and projecting them back at the end broke (4) by 1e-6 N·m (measured).
+    s.double_options["bound_relax_factor"] = 0.0;
     return s;
   }();
   bool voltage_envelope = false;        // the actuator's voltage band (a1::ActuatorModel)
@@ -23,6 +26,10 @@ struct FullBodyOptions {
   double clearance_margin = 0.01;       // m above the terrain
   double self_collision_margin = 0.01;  // m between shapes
   int pre_landing_knots = -1;           // a; -1: the task's
+  /// The final configuration's base (the paper's q_N = q_N^d, with q_N^d's base part the SRB
+  /// touchdown pose): |c_N − p_ref,N|_∞ and |δ_N|_∞ within these; negative: off.
+  double final_com_tolerance = 0.02;       // m
+  double final_rotation_tolerance = 0.05;  // rad
 };
 
 }  // namespace caper::opt

@@ -3,10 +3,37 @@
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 #include "framework/math/so3.h"
 
 namespace caper::opt {
+
+FullBodyReference FullBodyReference::FromSrbPlan(const SrbPlan& plan, double foot_radius) {
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("FullBodyReference::FromSrbPlan: task '" + plan.task_name +
+                                "': " + what);
+  };
+  if (!plan.ok()) fail("the SRB plan did not solve (" + plan.report.backend_status + ")");
+  if (plan.num_samples() < 2) fail("the SRB plan has fewer than 2 samples");
+  FullBodyReference ref;
+  ref.feet = plan.feet;
+  ref.durations = plan.durations;
+  for (const std::vector<std::string>& names : plan.stance_feet) {
+    std::vector<int>& stance = ref.stance.emplace_back();
+    for (const std::string& name : names) {
+      const auto it = std::find(plan.feet.begin(), plan.feet.end(), name);
+      if (it == plan.feet.end()) fail("stance foot '" + name + "' is not one of the plan's feet");
+      stance.push_back(static_cast<int>(it - plan.feet.begin()));
+    }
+  }
+  ref.times = plan.times;
+  ref.com = plan.position;
+  ref.rotation = plan.rotation;
+  ref.contact_points = plan.foot_positions.front();
+  ref.contact_points.row(2).array() -= foot_radius;
+  return ref;
+}
 
 double FullBodyReference::total_time() const {
   return std::accumulate(durations.begin(), durations.end(), 0.0);

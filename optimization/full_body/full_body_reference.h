@@ -5,13 +5,14 @@
 
 #include <Eigen/Core>
 
+#include "optimization/srb_timing/srb_plan.h"
+
 namespace caper::opt {
 
 /// What the full-body optimization reads from the SRB timing solution (or from a hand-made
 /// reference in tests): the phase durations T_i and stance feet, the body reference sampled in time
 /// (whole-body COM p and trunk rotation R, body to world), and where each foot touches the terrain
-/// at the start. (A converter from SrbPlan is not written yet: fill it from the plan's durations,
-/// stance_feet, times, position, rotation and the first sample's foot_positions.)
+/// at the start. FromSrbPlan fills it from the SRB timing solution.
 struct FullBodyReference {
   std::vector<std::string> feet;          // names, e.g. FR, FL, RR, RL
   std::vector<double> durations;          // T_i (s)
@@ -20,6 +21,12 @@ struct FullBodyReference {
   Eigen::Matrix3Xd com;                   // 3 × samples (world, m)
   std::vector<Eigen::Matrix3d> rotation;  // per sample
   Eigen::Matrix3Xd contact_points;        // 3 × feet: contact points at t = 0 (world)
+
+  /// The reference of an SRB plan: its durations, stance feet (by name), 100 Hz COM and R, and
+  /// the first sample's foot positions lowered by `foot_radius` (the plan holds the foot sphere's
+  /// centre; this holds the point on the surface). Throws std::invalid_argument if the plan failed,
+  /// has fewer than 2 samples, or names a stance foot that is not among its feet.
+  static FullBodyReference FromSrbPlan(const SrbPlan& plan, double foot_radius);
 
   double total_time() const;
   /// p(t) linearly and R(t) along the geodesic between the samples around t (clamped to the

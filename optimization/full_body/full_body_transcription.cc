@@ -204,6 +204,13 @@ void FullBodyTranscription::AddVariables(const FullBodyReference& reference) {
       v_init.segment<3>(18 * k + 3) = math::Log(Eigen::Matrix3d(r0.transpose() * r)) / options_.dt;
     }
   }
+  // The final orientation near the SRB's at touchdown: the paper's final configuration q_N = q_N^d
+  // holds the base too. Without it only the terminal cost pulls the flight towards the target,
+  // and the torque cost wins: a lazy jump that falls short (measured: 0.12 of 0.3 m sideways).
+  if (options_.final_rotation_tolerance >= 0.0) {
+    q_lo.segment<3>(18 * (n - 1) + 3).setConstant(-options_.final_rotation_tolerance);
+    q_hi.segment<3>(18 * (n - 1) + 3).setConstant(options_.final_rotation_tolerance);
+  }
   // Initial orientation and velocity.
   q_lo.segment<3>(3).setZero();
   q_hi.segment<3>(3).setZero();
@@ -277,9 +284,14 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
   StanceFootPosition stance;
   stance.data = data_;
   std::vector<Eigen::Vector3d> targets;
-  for (int k = 0; k < num_intervals_; ++k) {
+  // A foot is held at both ends of every interval it pushes over (knots k with the foot in stance
+  // over interval k or k − 1). Holding only the start knots let the last stance interval kick:
+  // the foot left the ground within the interval its force acted over, and the plan's legs
+  // snapped away at the joint speed limit at lift-off with twice the force (measured).
+  for (int k = 0; k <= num_intervals_; ++k) {
     for (std::size_t f = 0; f < foot_frames_.size(); ++f) {
-      if (!InStance(k, static_cast<int>(f))) continue;
+      const int foot = static_cast<int>(f);
+      if (!InStance(k, foot) && !InStance(k - 1, foot)) continue;
       stance.knots.push_back(k);
       stance.foot_frames.push_back(foot_frames_[f]);
       targets.push_back(reference.contact_points.col(static_cast<int>(f)) +
@@ -306,6 +318,21 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
   auto com_set = MakeFirstOrderKnotSet("fb_initial_com", sets_, com_inputs, std::move(com));
   com_set->SetBounds(data_->reference_com[0], data_->reference_com[0]);
   wrap(std::move(com_set));
+
+  // The final COM near the SRB's at touchdown (see the final orientation in AddVariables).
+  if (options_.final_com_tolerance >= 0.0) {
+    ComPosition final_com;
+    final_com.data = data_;
+    final_com.knots = {num_intervals_};
+    Eigen::MatrixXi final_inputs(18, 1);
+    for (int r = 0; r < 18; ++r) final_inputs(r, 0) = q_index(num_intervals_) + r;
+    auto final_set =
+        MakeFirstOrderKnotSet("fb_final_com", sets_, final_inputs, std::move(final_com));
+    const Eigen::Vector3d tol = Eigen::Vector3d::Constant(options_.final_com_tolerance);
+    final_set->SetBounds(data_->reference_com[num_intervals_] - tol,
+                         data_->reference_com[num_intervals_] + tol);
+    wrap(std::move(final_set));
+  }
 
   // Friction pyramid per stance force.
   if (num_forces_ > 0) {

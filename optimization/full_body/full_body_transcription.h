@@ -31,12 +31,14 @@ namespace caper::opt {
 ///
 /// Constraints: the dynamics (4) per interval (dynamics_residual.h) and the configuration update
 /// (integration_residual.h); each stance foot held at its contact point (plus the foot radius)
-/// over its stance intervals' start knots (this fixes the initial configuration q_0 together with
-/// δ_0 = 0 and the COM row below); v_0 = 0; the initial COM at the reference's; the pre-landing
-/// configuration q_j,k = q_N^d, q̇_j,k = 0 for k ∈ [N − a, N] (which includes the final
-/// configuration, q_j,N = q_N^d); joint position limits, |q̇_j| ≤ q̇_max, |τ| ≤ τ_max (model
-/// limits); the friction pyramid and F_min ≤ F_z ≤ F_max; optionally the voltage envelope;
-/// clearance of the links from the terrain and self-collision (link_geometry.h).
+/// at both knots of every interval it is in stance over (this fixes the initial configuration q_0
+/// together with δ_0 = 0 and the COM row below); v_0 = 0; the initial COM at the reference's; the
+/// pre-landing configuration q_j,k = q_N^d, q̇_j,k = 0 for k ∈ [N − a, N] (which includes the final
+/// configuration, q_j,N = q_N^d); the final base near the SRB touchdown pose (COM and δ_N within
+/// FullBodyOptions' tolerances: the base part of the paper's q_N = q_N^d); joint position limits,
+/// |q̇_j| ≤ q̇_max, |τ| ≤ τ_max (model limits); the friction pyramid and F_min ≤ F_z ≤ F_max;
+/// optionally the voltage envelope; clearance of the links from the terrain and self-collision
+/// (link_geometry.h).
 ///
 /// Cost (5): Σ_{k=1}^{N−1} ε_q(|c_k − p_ref,k|² + |δ_k|² + |q_j,k − q_N^d|²) + ε_τ Σ_k |τ_k|²
 /// + ε_N(|c_N − p_ref,N|² + |δ_N|² + |q_j,N − q_N^d|²). The initial guess follows the reference

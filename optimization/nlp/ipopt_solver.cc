@@ -261,6 +261,9 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
   SetOption(*app, "print_level", options.print_level);
   SetOption(*app, "tol", options.tolerance);
   SetOption(*app, "max_iter", options.max_iterations);
+  // Ipopt's own test of the unscaled violation (default 1e-4) must be at least as strict as the
+  // one `success` applies afterwards, or a "solved" run can fail that check by a hair.
+  SetOption(*app, "constr_viol_tol", 0.5 * options.constraint_tolerance);
   if (options.max_wall_time_s > 0.0) SetOption(*app, "max_cpu_time", options.max_wall_time_s);
   if (!exact_hessian) SetOption(*app, "hessian_approximation", std::string("limited-memory"));
   if (options.warm_start != nullptr) {

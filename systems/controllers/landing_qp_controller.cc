@@ -19,6 +19,7 @@ namespace {
 constexpr int kTau = 0;
 constexpr int kGrf = 1;
 constexpr int kStatus = 2;  // [qp failures, contact mask of the last tick's forces (num_feet)]
+constexpr int kLatch = 3;   // [airborne seen, latched, x, y]: the touchdown position
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("LandingQpController: " + what);
@@ -114,6 +115,7 @@ LandingQpController::LandingQpController(const multibody::Model& model,
   DeclareDiscreteState(nj);
   DeclareDiscreteState(3 * num_feet_);
   DeclareDiscreteState(1 + num_feet_);
+  DeclareDiscreteState(4);
   DeclareNumericParameter(SetpointVector(parameters_.setpoint));
   const int groups[] = {kTau, kGrf};
   const char* names[] = {"tau", "grf"};
@@ -184,8 +186,19 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
   const Eigen::Vector3d velocity = rotation * state.segment<3>(nq);
   const Eigen::Vector3d omega_body = state.segment<3>(nq + 3);
 
+  // The horizontal setpoint: latched where the trunk is at touchdown (the first tick with a foot
+  // in contact after one with none), if asked to.
+  Eigen::Vector3d position_des(setpoint[0], setpoint[1], setpoint[3]);
+  Eigen::VectorXd& latch = (*next)[kLatch];
+  if (p.hold_touchdown_position) {
+    const bool any_contact = (contact.array() > 0.5).any();
+    if (!any_contact) latch[0] = 1.0;
+    if (latch[1] < 0.5 && latch[0] > 0.5 && any_contact)
+      latch << 1.0, 1.0, position.x(), position.y();
+    if (latch[1] > 0.5) position_des.head<2>() = latch.tail<2>();
+  }
+
   // Desired wrench b.
-  const Eigen::Vector3d position_des(setpoint[0], setpoint[1], setpoint[3]);
   const Eigen::Matrix3d rotation_des =
       Eigen::AngleAxisd(setpoint[2], Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d acceleration_des =

@@ -47,6 +47,10 @@ struct LandingQpParameters {
   double swing_kd = 1.0;       ///< N·m·s/rad
   /// Add the legs' own gravity torques G_leg(q) to the stance torques (see the class comment).
   bool leg_gravity_compensation = true;
+  /// Hold the trunk where it touched down (x, y latched at the first tick with a foot in contact
+  /// after a tick with none) instead of pulling it to the setpoint's (x, y): a landing
+  /// controller stops the robot; dragging a jump that fell short to its target tips it over.
+  bool hold_touchdown_position = false;
   int qp_max_iterations = 100;
   LandingSetpoint setpoint;  ///< the default setpoint of a new context
 };
@@ -82,7 +86,9 @@ struct LandingQpParameters {
 /// legs are held at); outputs `tau` (vector, num_joints), `grf` (vector, 3·num_feet: the forces
 /// commanded, world frame, zero for swing feet), `qp_failures` (vector, 1). All outputs are
 /// discrete state updated every `period` (zero before the first update).
-/// Parameters: the setpoint, numeric parameter 0 = [x, y, yaw, height] (SetSetpoint).
+/// Parameters: the setpoint, numeric parameter 0 = [x, y, yaw, height] (SetSetpoint); with
+/// hold_touchdown_position its (x, y) gives way to the touchdown position once the robot has
+/// been airborne and lands (discrete state).
 /// Memory: one QP and solver per contact count are allocated at construction; the update does
 /// not allocate. The workspace is mutable: not thread-safe, one context at a time.
 /// Throws: std::invalid_argument from LegKinematics for feet it cannot resolve, and if a

@@ -30,6 +30,9 @@ TrajectoryInterpolator::TrajectoryInterpolator(int num_joints, int num_feet, dou
                           },
                           {DependencyTicket::Input(0)});
   DeclarePeriodicDiscreteUpdateEvent(period, 0.0, &TrajectoryInterpolator::Sample);
+  // Sampled at initialization too: the controllers' updates at t = 0 read the references from
+  // before that instant, which would otherwise be zeros (a 17-33 N·m kick at the first tick).
+  DeclareInitializationDiscreteUpdateEvent(&TrajectoryInterpolator::Sample);
 }
 
 void TrajectoryInterpolator::CalcSlice(const Context& context, int offset, int size,

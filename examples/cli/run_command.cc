@@ -1,0 +1,174 @@
+#include "examples/cli/run_command.h"
+
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "examples/cli/jump_run.h"
+
+namespace caper::cli {
+namespace {
+
+struct RunArguments {
+  std::string task;
+  std::string out;
+  bool json = false;
+  bool no_cache = false;
+  double dt = 0.01;
+  double knot_scale = 1.0;
+  double max_solve_time = 600.0;
+};
+
+void AddPlanningOptions(CLI::App* command, RunArguments* a) {
+  command->add_option("task", a->task, "A built-in task name (see `caper tasks`) or a YAML file")
+      ->required();
+  command->add_option("--out", a->out, "Output folder (default: out/TASK)");
+  command->add_flag("--json", a->json, "Print the summary as JSON");
+  command->add_flag("--no-cache", a->no_cache, "Solve again even if the folder's plans match");
+  command->add_option("--dt", a->dt, "Full-body knot step in seconds (default 0.01)")
+      ->check(CLI::Range(0.002, 0.05));
+  command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--max-solve-time", a->max_solve_time,
+                   "Wall-time limit of the full-body solve in seconds (default 600)")
+      ->check(CLI::PositiveNumber);
+}
+
+JumpRunOptions ToOptions(const RunArguments& a, const opt::JumpTask& task) {
+  JumpRunOptions o;
+  o.out_dir = a.out.empty() ? "out/" + task.name : a.out;
+  o.dt = a.dt;
+  o.knot_scale = a.knot_scale;
+  o.use_cache = !a.no_cache;
+  o.progress = isatty(STDERR_FILENO) != 0;
+  o.full_body_max_wall_time_s = a.max_solve_time;
+  return o;
+}
+
+void PrintPlans(const JumpPlans& plans) {
+  const auto& s = plans.srb_summary;
+  std::cout << "SRB timing: " << s["status"].get<std::string>() << ", "
+            << s["solve_time_s"].get<double>() << " s, timings";
+  for (const double t : s["timings_s"]) std::cout << " " << t;
+  std::cout << " s" << (plans.from_cache ? " (saved plan)" : "") << "\n";
+  if (!plans.full_body_summary.is_null()) {
+    const auto& f = plans.full_body_summary;
+    std::cout << "full body: " << f["status"].get<std::string>() << ", "
+              << f["solve_time_s"].get<double>() << " s, " << f["iterations"].get<int>()
+              << " iterations, max torque " << f["max_torque_nm"].get<double>()
+              << " N·m, max joint speed " << f["max_joint_speed_rad_s"].get<double>() << " rad/s\n";
+  }
+}
+
+void PrintOutcome(const JumpOutcome& o) {
+  std::cout << "closed loop: " << (o.success ? "success" : "FAILED: " + o.failure) << "; touchdown "
+            << o.touchdown_time_s << " s, COM error " << o.final_position_error_m
+            << " m, yaw error " << o.final_yaw_error_deg << " deg, max tilt after landing "
+            << o.max_tilt_after_landing_deg << " deg, " << o.realtime_factor << "x real time\n";
+}
+
+int Run(const RunArguments& a, bool simulate) {
+  const opt::JumpTask task = LoadTaskOrThrow(a.task);
+  const JumpRunOptions options = ToOptions(a, task);
+  MakeRunDirectory(options.out_dir);
+  const JumpPlans plans = PlanJump(task, options);
+  nlohmann::ordered_json simulation;
+  bool success = plans.ok();
+  if (simulate && plans.ok()) {
+    const JumpSimulationResult result =
+        SimulateJump(task, plans.srb, plans.joint_plan, options.simulation);
+    WriteSimulationLogs(options.out_dir, plans.srb, result);
+    simulation = OutcomeJson(result.outcome);
+    success = result.outcome.success;
+    if (!a.json) PrintOutcome(result.outcome);
+  }
+  const nlohmann::ordered_json summary = WriteSummary(options.out_dir, task, plans, simulation);
+  if (a.json) {
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    PrintPlans(plans);
+    std::cout << "results in " << options.out_dir << "/ (summary.json, CSV logs, plans)\n";
+  }
+  if (!plans.srb.ok())
+    std::cerr << "caper: the SRB timing optimization failed\n";
+  else if (!plans.ok())
+    std::cerr << "caper: the full-body optimization failed\n";
+  return success ? 0 : 1;
+}
+
+struct SimulateArguments {
+  std::string dir;
+  bool json = false;
+  double friction = -1.0;
+  std::string integrator;
+};
+
+int Simulate(const SimulateArguments& a) {
+  opt::JumpTask task;
+  const JumpPlans plans = LoadJumpPlans(a.dir, &task);
+  JumpSimulationOptions options;
+  if (a.friction > 0.0) options.pipeline.plant.contact.friction_coefficient = a.friction;
+  if (!a.integrator.empty()) {
+    bool found = false;
+    for (const PlantIntegrator kind :
+         {PlantIntegrator::kArkodeExplicit, PlantIntegrator::kArkodeExplicitMaxStep,
+          PlantIntegrator::kCvodeBdf, PlantIntegrator::kRk4}) {
+      if (PlantIntegratorName(kind) == a.integrator) {
+        options.integrator = kind;
+        found = true;
+      }
+    }
+    if (!found) throw BadInput("--integrator: unknown integrator '" + a.integrator + "'");
+  }
+  const JumpSimulationResult result = SimulateJump(task, plans.srb, plans.joint_plan, options);
+  WriteSimulationLogs(a.dir, plans.srb, result);
+  const nlohmann::ordered_json summary =
+      WriteSummary(a.dir, task, plans, OutcomeJson(result.outcome));
+  if (a.json) {
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    PrintOutcome(result.outcome);
+  }
+  return result.outcome.success ? 0 : 1;
+}
+
+void Exit(int code) {
+  if (code != 0) throw CLI::RuntimeError(code);
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app) {
+  auto a = std::make_shared<RunArguments>();
+  CLI::App* command = app.add_subcommand(
+      "run", "Plan, optimize and simulate a jump (the whole pipeline), writing a run folder");
+  AddPlanningOptions(command, a.get());
+  command->callback([a]() { Exit(RunGuarded("run", [&] { return Run(*a, true); })); });
+}
+
+void AddOptimizeCommand(CLI::App& app) {
+  auto a = std::make_shared<RunArguments>();
+  CLI::App* command = app.add_subcommand(
+      "optimize", "Run both trajectory optimizations for a jump (no simulation)");
+  AddPlanningOptions(command, a.get());
+  command->callback([a]() { Exit(RunGuarded("optimize", [&] { return Run(*a, false); })); });
+}
+
+void AddSimulateCommand(CLI::App& app) {
+  auto a = std::make_shared<SimulateArguments>();
+  CLI::App* command = app.add_subcommand(
+      "simulate", "Run the closed loop again on the plans saved in a run folder");
+  command->add_option("dir", a->dir, "A run folder written by `caper run` or `caper optimize`")
+      ->required();
+  command->add_flag("--json", a->json, "Print the summary as JSON");
+  command->add_option("--friction", a->friction, "Ground friction coefficient of the plant")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--integrator", a->integrator,
+                      "Plant integrator: rk4 (default), arkode, arkode_max_step, cvode_bdf");
+  command->callback([a]() { Exit(RunGuarded("simulate", [&] { return Simulate(*a); })); });
+}
+
+}  // namespace caper::cli

@@ -1,0 +1,116 @@
+#include "systems/pipeline/jump_pipeline.h"
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/math/so3.h"
+#include "optimization/jump_task/task_terrain.h"
+#include "systems/planners/srb_planner.h"
+#include "systems/plant/a1_plant.h"
+
+namespace caper {
+
+LandingSetpoint TaskLandingSetpoint(const opt::JumpTask& task, double standing_height) {
+  const Eigen::Matrix3d start = math::Exp(task.start_rotation_vector);
+  const Eigen::Matrix3d target = start * math::Exp(task.target_rotation_vector);
+  LandingSetpoint setpoint;
+  setpoint.x = task.target_position.x();
+  setpoint.y = task.target_position.y();
+  setpoint.yaw = std::atan2(target(1, 0), target(0, 0));
+  setpoint.height = opt::TaskTerrain(task).HeightAt(setpoint.x, setpoint.y) + standing_height;
+  return setpoint;
+}
+
+JumpPipeline AddJumpPipeline(DiagramBuilder* builder, const opt::JumpTask& task,
+                             JumpPipelineBlocks blocks, const JumpPipelineOptions& options) {
+  JumpPipeline p;
+  // The plant and the planners.
+  if (!blocks.plant) blocks.plant = MakeA1Plant(opt::TaskTerrain(task), options.plant);
+  p.plant = builder->AddNamedSystem("plant", std::move(blocks.plant));
+  const multibody::Model& model = p.plant->model();
+  const std::vector<std::string>& feet = options.full_body.foot_frames;
+  if (!blocks.srb_planner) blocks.srb_planner = std::make_unique<SrbPlanner>(task, options.srb);
+  if (!blocks.full_body_planner) {
+    blocks.full_body_planner = std::make_unique<FullBodyPlanner>(model, task, options.full_body);
+  }
+  p.srb_planner = builder->AddNamedSystem("srb_planner", std::move(blocks.srb_planner));
+  p.full_body_planner =
+      builder->AddNamedSystem("full_body_planner", std::move(blocks.full_body_planner));
+  if (p.full_body_planner->HasInputPort("srb_plan")) {
+    builder->Connect(p.srb_planner->GetOutputPort("srb_plan"),
+                     p.full_body_planner->GetInputPort("srb_plan"));
+  }
+
+  // The jumping controller: interpolation (1 kHz), Cartesian PD (1 kHz), joint PD (10 kHz).
+  const int num_joints = static_cast<int>(model.nv) - 6;
+  const int num_feet = static_cast<int>(feet.size());
+  p.interpolator = builder->AddNamedSystem(
+      "interpolator", std::make_unique<TrajectoryInterpolator>(num_joints, num_feet, 1e-3));
+  p.cartesian_pd = builder->AddNamedSystem(
+      "cartesian_pd", std::make_unique<CartesianPdController>(model, feet, options.cartesian_kp,
+                                                              options.cartesian_kd, 1e-3));
+  p.joint_pd = builder->AddNamedSystem(
+      "joint_pd", std::make_unique<JointPdController>(
+                      JointStateLayout::FloatingBase(num_joints),
+                      Eigen::VectorXd::Constant(num_joints, options.joint_kp),
+                      Eigen::VectorXd::Constant(num_joints, options.joint_kd), 1e-4));
+  builder->Connect(p.full_body_planner->GetOutputPort("joint_plan"),
+                   p.interpolator->GetInputPort("joint_plan"));
+  for (const char* port : {"foot_pos_des", "foot_vel_des", "tau_des"}) {
+    builder->Connect(p.interpolator->GetOutputPort(port), p.cartesian_pd->GetInputPort(port));
+  }
+  builder->Connect(p.plant->GetOutputPort("state"), p.cartesian_pd->GetInputPort("state"));
+  builder->Connect(p.cartesian_pd->GetOutputPort("tau_ff"), p.joint_pd->GetInputPort("tau_ff"));
+  builder->Connect(p.interpolator->GetOutputPort("q_des"), p.joint_pd->GetInputPort("q_des"));
+  builder->Connect(p.interpolator->GetOutputPort("v_des"), p.joint_pd->GetInputPort("v_des"));
+  builder->Connect(p.plant->GetOutputPort("state"), p.joint_pd->GetInputPort("state"));
+
+  // The contact detector and the landing controller.
+  p.detector = builder->AddNamedSystem(
+      "detector", std::make_unique<ContactDetector>(num_feet, options.contact_threshold, 1e-3));
+  builder->Connect(p.plant->GetOutputPort("contact_forces"),
+                   p.detector->GetInputPort("contact_forces"));
+  builder->Connect(p.interpolator->GetOutputPort("posing_time"),
+                   p.detector->GetInputPort("posing_time"));
+  if (!blocks.landing_controller) {
+    LandingQpParameters landing = options.landing;
+    landing.setpoint = TaskLandingSetpoint(task, options.landing.setpoint.height);
+    landing.hold_touchdown_position = true;
+    blocks.landing_controller = std::make_unique<LandingQpController>(model, feet, landing, 1e-3);
+  }
+  p.landing_controller =
+      builder->AddNamedSystem("landing_controller", std::move(blocks.landing_controller));
+  builder->Connect(p.plant->GetOutputPort("state"), p.landing_controller->GetInputPort("state"));
+  builder->Connect(p.detector->GetOutputPort("contact"),
+                   p.landing_controller->GetInputPort("contact"));
+  builder->Connect(p.interpolator->GetOutputPort("q_des"),
+                   p.landing_controller->GetInputPort("q_des"));
+
+  // The switch: mode 0 jumping (joint PD), 1 landing.
+  p.controller_switch = builder->AddNamedSystem(
+      "controller_switch",
+      std::make_unique<PortSwitch>(num_joints, std::vector<std::string>{"jumping", "landing"}));
+  builder->Connect(p.joint_pd->GetOutputPort("tau"), p.controller_switch->GetInputPort("jumping"));
+  builder->Connect(p.landing_controller->GetOutputPort("tau"),
+                   p.controller_switch->GetInputPort("landing"));
+  builder->Connect(p.detector->GetOutputPort("mode"), p.controller_switch->get_mode_input_port());
+  builder->Connect(p.controller_switch->GetOutputPort("y"), p.plant->GetInputPort("tau"));
+  return p;
+}
+
+void SetJumpInitialState(const Diagram& diagram, const JumpPipeline& pipeline, Context* root) {
+  const Context& planner_context = diagram.GetSubsystemContext(*pipeline.full_body_planner, *root);
+  const opt::JointPlan& plan =
+      pipeline.full_body_planner->GetOutputPort("joint_plan").Eval<opt::JointPlan>(planner_context);
+  if (plan.num_knots() == 0) {
+    throw std::invalid_argument("SetJumpInitialState: the joint plan of '" +
+                                pipeline.full_body_planner->get_name() + "' is empty");
+  }
+  Context& plant_context = diagram.GetMutableSubsystemContext(*pipeline.plant, root);
+  pipeline.plant->SetDefaultState(&plant_context, plan.q.col(0),
+                                  Eigen::VectorXd::Zero(plan.v.rows()));
+}
+
+}  // namespace caper

@@ -1,0 +1,116 @@
+#include "systems/planners/full_body_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "framework/math/so3.h"
+#include "models/a1/a1_parameters.h"
+#include "optimization/full_body/full_body_reference.h"
+#include "systems/controllers/leg_kinematics.h"
+
+namespace caper {
+
+opt::FullBodyResult PlanFullBody(const multibody::Model& model, const opt::JumpTask& task,
+                                 const opt::SrbPlan& srb_plan,
+                                 const FullBodyPlannerOptions& options) {
+  const opt::FullBodyReference reference =
+      opt::FullBodyReference::FromSrbPlan(srb_plan, a1::A1Parameters{}.foot_radius);
+  opt::FullBodyResult result = opt::SolveFullBody(model, task, reference, options.full_body);
+  result.plan.task = task.name;
+  if (result.ok()) ApplyLandingExtension(model, options, &result.plan);
+  return result;
+}
+
+void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerOptions& options,
+                           opt::JointPlan* plan) {
+  const int n = plan->num_knots();
+  if (options.landing_extension_time <= 0.0 || options.max_landing_extension <= 0.0 || n < 2) {
+    return;
+  }
+  LegKinematics legs(model, options.foot_frames);
+  if (legs.num_feet() != plan->num_feet() || legs.num_joints() != plan->num_joints()) {
+    throw std::invalid_argument("ApplyLandingExtension: the plan's feet and joints (" +
+                                std::to_string(plan->num_feet()) + ", " +
+                                std::to_string(plan->num_joints()) + ") are not the model's legs");
+  }
+  const int first =
+      std::clamp(static_cast<int>(std::lround(plan->posing_time / plan->dt)), 1, n - 1);
+  // The impact velocity: the last knot's base velocity, horizontal part, back in the base frame.
+  const Eigen::VectorXd& q_end = plan->q.col(n - 1);
+  const Eigen::Matrix3d rotation = math::QuaternionToRotation(q_end.segment<4>(3));
+  Eigen::Vector3d velocity = rotation * plan->v.col(n - 1).head<3>();
+  velocity.z() = 0.0;
+  Eigen::Vector3d extension = rotation.transpose() * velocity * options.landing_extension_time;
+  if (extension.norm() > options.max_landing_extension) {
+    extension *= options.max_landing_extension / extension.norm();
+  }
+  // The landing posture's foot positions (the pre-landing joints are held at q_N^d).
+  legs.Update(q_end);
+  std::vector<Eigen::Vector3d> posture(legs.num_feet());
+  for (int f = 0; f < legs.num_feet(); ++f) posture[f] = legs.foot_position(f);
+  const int joint_offset = legs.layout().joint_position_offset;
+  const double ramp_knots = std::max(1.0, 0.5 * (n - first));
+  Eigen::VectorXd q = q_end;
+  for (int k = first; k < n; ++k) {
+    const double s = std::min(1.0, (k - first + 1) / ramp_knots);
+    q = plan->q.col(k);
+    for (int f = 0; f < legs.num_feet(); ++f) {
+      const Eigen::Vector3d target = posture[f] + s * extension;
+      // Newton on the leg's 3 joints from the posture (a few steps: the move is centimetres).
+      for (int it = 0; it < 20; ++it) {
+        legs.Update(q);
+        const Eigen::Vector3d error = target - legs.foot_position(f);
+        if (error.norm() < 1e-9) break;
+        const Eigen::Vector3d step = legs.jacobian(f).leftCols<3>().partialPivLu().solve(error);
+        const std::vector<int>& joints = legs.leg_joints(f);
+        for (int j = 0; j < 3; ++j) {
+          const int iq = joint_offset + joints[j];
+          q[iq] = std::clamp(q[iq] + step[j], model.lower_position_limit[iq],
+                             model.upper_position_limit[iq]);
+        }
+      }
+    }
+    legs.Update(q);
+    plan->q.col(k).tail(plan->num_joints()) = q.tail(plan->num_joints());
+    for (int f = 0; f < legs.num_feet(); ++f) {
+      plan->foot_positions.col(k).segment<3>(3 * f) = legs.foot_position(f);
+    }
+  }
+}
+
+FullBodyPlanner::FullBodyPlanner(const multibody::Model& model, const opt::JumpTask& task,
+                                 FullBodyPlannerOptions options)
+    : model_(model), options_(std::move(options)) {
+  set_name("full_body_planner");
+  DeclareAbstractInputPort<opt::SrbPlan>("srb_plan");
+  DeclareAbstractParameter(task);
+  DeclareAbstractOutputPort("joint_plan", opt::JointPlan{}, &FullBodyPlanner::CalcPlan,
+                            {DependencyTicket::Input(0), DependencyTicket::Parameters()});
+}
+
+const opt::JumpTask& FullBodyPlanner::GetTask(const Context& context) const {
+  ValidateContext(context);
+  return context.as_leaf().get_abstract_parameter<opt::JumpTask>(0);
+}
+
+void FullBodyPlanner::SetTask(Context* context, const opt::JumpTask& task) const {
+  ValidateContext(*context);
+  context->as_leaf().get_mutable_abstract_parameter<opt::JumpTask>(0) = task;
+}
+
+void FullBodyPlanner::CalcPlan(const Context& context, opt::JointPlan* plan) const {
+  const opt::JumpTask& task = GetTask(context);
+  const opt::SrbPlan& srb_plan = get_input_port(0).Eval<opt::SrbPlan>(context);
+  opt::FullBodyResult result = PlanFullBody(model_, task, srb_plan, options_);
+  if (!result.ok()) {
+    const opt::SolverResult& r = result.solver;
+    throw std::runtime_error("FullBodyPlanner '" + get_name() + "': task '" + task.name +
+                             "': the full-body optimization failed: " + r.backend_status +
+                             " (status " + opt::ToString(r.status) + ", " +
+                             std::to_string(r.iterations) + " iterations)");
+  }
+  *plan = std::move(result.plan);
+}
+
+}  // namespace caper

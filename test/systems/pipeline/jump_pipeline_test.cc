@@ -1,0 +1,169 @@
+#include "systems/pipeline/jump_pipeline.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "framework/primitives/constant_value_source.h"
+#include "models/a1/a1_parameters.h"
+#include "models/multibody/center_of_mass.h"
+#include "optimization/full_body/full_body_reference.h"
+#include "systems/controllers/leg_kinematics.h"
+#include "systems/pipeline/jump_simulation.h"
+#include "systems/planners/full_body_planner.h"
+#include "systems/plant/a1_plant.h"
+
+namespace caper {
+namespace {
+
+const std::vector<std::string> kFeet{"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
+
+// A plan that holds q0 at rest for `knots` knots (the controllers' references are the posture).
+opt::JointPlan HoldPlan(const multibody::Model& model, const Eigen::VectorXd& q0, int knots) {
+  opt::JointPlan plan;
+  plan.task = "hold";
+  plan.dt = 0.01;
+  plan.feet = {"FR", "FL", "RR", "RL"};
+  plan.q = q0.replicate(1, knots);
+  plan.v = Eigen::MatrixXd::Zero(18, knots);
+  plan.joint_torques = Eigen::MatrixXd::Zero(12, knots);
+  LegKinematics legs(model, kFeet);
+  legs.Update(q0);
+  plan.foot_positions.resize(12, knots);
+  for (int f = 0; f < 4; ++f) {
+    plan.foot_positions.block(3 * f, 0, 3, knots) = legs.foot_position(f).replicate(1, knots);
+  }
+  plan.foot_velocities = Eigen::MatrixXd::Zero(12, knots);
+  plan.contact_forces = Eigen::MatrixXd::Zero(12, knots);
+  plan.posing_time = 0.0;
+  return plan;
+}
+
+opt::JumpTask StandTask() {
+  opt::JumpTask task;
+  task.name = "stand";
+  task.start_position = Eigen::Vector3d(0.0, 0.0, 0.27);
+  task.target_position = task.start_position;
+  return task;
+}
+
+TEST(FullBodyReferenceTest, FromSrbPlanMapsTheScheduleAndLowersTheFeet) {
+  opt::SrbPlan plan;
+  plan.task_name = "t";
+  plan.feet = {"FR", "FL", "RR", "RL"};
+  plan.durations = {0.4, 0.2, 0.3};
+  plan.stance_feet = {{"FR", "FL", "RR", "RL"}, {"RR", "RL"}, {}};
+  plan.times = {0.0, 0.9};
+  plan.position = Eigen::Matrix3Xd::Random(3, 2);
+  plan.rotation = {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
+  Eigen::Matrix3Xd feet = Eigen::Matrix3Xd::Random(3, 4);
+  plan.foot_positions = {feet, feet};
+  plan.report.success = true;
+  const opt::FullBodyReference ref = opt::FullBodyReference::FromSrbPlan(plan, 0.02);
+  ASSERT_EQ(ref.stance.size(), 3u);
+  EXPECT_EQ(ref.stance[1], (std::vector<int>{2, 3}));
+  EXPECT_TRUE(ref.stance[2].empty());
+  EXPECT_EQ(ref.durations, plan.durations);
+  EXPECT_DOUBLE_EQ(ref.contact_points(2, 1), feet(2, 1) - 0.02);
+  EXPECT_DOUBLE_EQ(ref.contact_points(0, 3), feet(0, 3));
+  EXPECT_NO_THROW(ref.Validate());
+
+  plan.report.success = false;
+  plan.report.backend_status = "Ipopt: Infeasible_Problem_Detected";
+  try {
+    opt::FullBodyReference::FromSrbPlan(plan, 0.02);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "FullBodyReference::FromSrbPlan: task 't': the SRB plan did not solve (Ipopt: "
+                 "Infeasible_Problem_Detected)");
+  }
+}
+
+TEST(ApplyLandingExtensionTest, FeetMoveAlongTheImpactVelocityAndJointsFollow) {
+  const auto plant = MakeA1Plant();
+  const multibody::Model& model = plant->model();
+  const a1::A1Parameters a1;
+  const Eigen::VectorXd q0 = A1RestingConfiguration(*plant, a1.standing_leg_pose, 0.0);
+  opt::JointPlan plan = HoldPlan(model, q0, 21);
+  plan.posing_time = 0.1;                       // knot 10
+  plan.v.col(20).head<3>() << 2.0, -1.0, -3.0;  // base frame = world (level trunk)
+  const opt::JointPlan before = plan;
+  FullBodyPlannerOptions options;
+  options.landing_extension_time = 0.02;
+  options.max_landing_extension = 0.03;
+  ApplyLandingExtension(model, options, &plan);
+  // Horizontal velocity (2, -1) · 0.02 s = (0.04, -0.02), |.| = 0.0447 > 0.03: scaled to 0.03.
+  const Eigen::Vector3d expected = Eigen::Vector3d(2.0, -1.0, 0.0).normalized() * 0.03;
+  LegKinematics legs(model, kFeet);
+  for (int k = 0; k < 21; ++k) {
+    const double s = k < 10 ? 0.0 : std::min(1.0, (k - 10 + 1) / 5.5);
+    legs.Update(plan.q.col(k));
+    for (int f = 0; f < 4; ++f) {
+      const Eigen::Vector3d want = before.foot_positions.col(k).segment<3>(3 * f) + s * expected;
+      EXPECT_LT((plan.foot_positions.col(k).segment<3>(3 * f) - want).norm(), 1e-9)
+          << "knot " << k << " foot " << f;
+      EXPECT_LT((legs.foot_position(f) - want).norm(), 1e-9) << "knot " << k << " foot " << f;
+    }
+  }
+  EXPECT_EQ(plan.q.col(9), before.q.col(9));
+
+  opt::JointPlan unchanged = before;
+  options.landing_extension_time = 0.0;
+  ApplyLandingExtension(model, options, &unchanged);
+  EXPECT_EQ(unchanged.q, before.q);
+}
+
+// The whole Fig. 2 loop on a plan that only holds the standing posture: the detector hands over
+// to the landing QP at once (T_posing = 0, feet loaded), which keeps the A1 standing at the
+// target; the success criteria and logs are those of a real jump.
+TEST(SimulateJumpTest, HoldingPlanStandsAtTheTargetAndLogsEveryMillisecond) {
+  const auto plant = MakeA1Plant();
+  const a1::A1Parameters a1;
+  const Eigen::VectorXd q0 = A1RestingConfiguration(*plant, a1.standing_leg_pose, 0.0);
+  opt::JumpTask task = StandTask();
+  multibody::Data data(plant->model());
+  task.start_position = multibody::CenterOfMass(plant->model(), data, q0);
+  task.target_position = task.start_position;
+  const opt::JointPlan plan = HoldPlan(plant->model(), q0, 31);
+  JumpSimulationOptions options;
+  options.settle_time = 0.5;
+  const JumpSimulationResult r = SimulateJump(task, opt::SrbPlan{}, plan, options);
+  EXPECT_TRUE(r.outcome.success) << r.outcome.failure;
+  // The detector switches at its first tick (t = 0); the monitor sees it after the first step.
+  EXPECT_GE(r.outcome.touchdown_time_s, 0.0);
+  EXPECT_LE(r.outcome.touchdown_time_s, 1e-3);
+  EXPECT_LT(r.outcome.final_position_error_m, 0.02);
+  EXPECT_LT(r.outcome.max_tilt_after_landing_deg, 2.0);
+  EXPECT_FALSE(r.outcome.body_contact);
+  const int samples = r.logs.state.num_samples();
+  EXPECT_NEAR(samples, 501, 2);
+  EXPECT_EQ(r.logs.tau.num_samples(), samples);
+  EXPECT_EQ(r.logs.mode.values()(0, samples - 1), 1.0);
+  EXPECT_NEAR(r.logs.state.time(1) - r.logs.state.time(0), 1e-3, 1e-12);
+}
+
+TEST(SimulateJumpTest, ATargetElsewhereIsAFailureNamingTheError) {
+  const auto plant = MakeA1Plant();
+  const a1::A1Parameters a1;
+  const Eigen::VectorXd q0 = A1RestingConfiguration(*plant, a1.standing_leg_pose, 0.0);
+  opt::JumpTask task = StandTask();
+  task.target_position.x() += 0.5;  // the robot stands still: 0.5 m short
+  JumpSimulationOptions options;
+  options.settle_time = 0.2;
+  const JumpSimulationResult r =
+      SimulateJump(task, opt::SrbPlan{}, HoldPlan(plant->model(), q0, 11), options);
+  EXPECT_FALSE(r.outcome.success);
+  EXPECT_NE(r.outcome.failure.find("from the target"), std::string::npos) << r.outcome.failure;
+}
+
+TEST(JumpPipelineTest, AReplacementWithoutThePortsIsNamed) {
+  DiagramBuilder builder("pipeline");
+  JumpPipelineBlocks blocks;
+  blocks.full_body_planner =
+      std::make_unique<ConstantValueSource<opt::JointPlan>>(opt::JointPlan{}, "plan");
+  EXPECT_THROW(AddJumpPipeline(&builder, StandTask(), std::move(blocks)), std::exception);
+}
+
+}  // namespace
+}  // namespace caper
