@@ -183,6 +183,14 @@ PlotSet BuildPlotSet(const RunData& run) {
     for (int i = 0; i < 3; ++i) rpy.lines.push_back({names[i], names[i], kXyzColors[i]});
     if (run.reference) {
       euler_series(*run.reference, "_ref");
+      // A reference row with an all-zero quaternion has no SRB sample: its COM is no reference.
+      const std::vector<double>& roll_ref = set.series["roll_ref"];
+      for (const char* c : {"com_x_ref", "com_y_ref", "com_z_ref"}) {
+        std::vector<double>& values = set.series[c];
+        for (std::size_t k = 0; k < values.size(); ++k) {
+          if (std::isnan(roll_ref[k])) values[k] = kNaN;
+        }
+      }
       for (int i = 0; i < 3; ++i) {
         rpy.lines.push_back({std::string(names[i]) + "_ref", std::string(names[i]) + " ref",
                              kXyzColors[i], "dashed"});

@@ -162,9 +162,17 @@ ReplayFrames ComputeReplayFrames(const mb::Model& model, const RunData& run, dou
     const auto& x = run.reference->Column("com_x_ref");
     const auto& y = run.reference->Column("com_y_ref");
     const auto& z = run.reference->Column("com_z_ref");
+    const auto& qx = run.reference->Column("qx_ref");
+    const auto& qy = run.reference->Column("qy_ref");
+    const auto& qz = run.reference->Column("qz_ref");
+    const auto& qw = run.reference->Column("qw_ref");
     for (double t : out.times) {
       if (t < rt.front() || t > rt.back()) continue;
       const int row = RowAtOrBefore(rt, t);
+      // An all-zero reference quaternion marks a row without an SRB sample.
+      if (std::abs(qx[row]) + std::abs(qy[row]) + std::abs(qz[row]) + std::abs(qw[row]) < 1e-9) {
+        continue;
+      }
       out.ref_path.emplace_back(x[row], y[row], z[row]);
     }
   }
