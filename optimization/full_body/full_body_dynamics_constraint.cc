@@ -31,11 +31,14 @@ ContactGeneralizedForce MakeContact(std::shared_ptr<const FullBodyKnotData> data
 FullBodyDynamicsConstraint::FullBodyDynamicsConstraint(std::string name,
                                                        std::vector<std::string> variable_sets,
                                                        std::shared_ptr<const FullBodyKnotData> data,
-                                                       std::vector<Knot> knots)
+                                                       std::vector<Knot> knots,
+                                                       JacobianMethod method)
     : ConstraintSet(std::move(name), 18 * static_cast<int>(knots.size()), std::move(variable_sets)),
       knots_(std::move(knots)),
+      method_(method),
       rnea_(MakeRnea(data, knots_)),
-      contact_(MakeContact(data, knots_)) {
+      contact_(MakeContact(data, knots_)),
+      analytic_(data) {
   int entry = 0;
   for (const Knot& k : knots_) {
     contact_entry_.push_back(entry);
@@ -94,6 +97,10 @@ SparsityPattern FullBodyDynamicsConstraint::JacobianPattern() const {
 
 void FullBodyDynamicsConstraint::EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
                                                   Eigen::Ref<Eigen::VectorXd> values) const {
+  if (method_ == JacobianMethod::kAnalytic) {
+    AnalyticJacobian(x_local, values);
+    return;
+  }
   Eigen::Index v = 0;
   for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
     const Knot& knot = knots_[j];
@@ -107,6 +114,30 @@ void FullBodyDynamicsConstraint::EvaluateJacobian(const Eigen::Ref<const Eigen::
     for (int s = 0; s < static_cast<int>(knot.forces.size()); ++s) {
       GatherContact(x_local, knot, s);
       contact_.ValueAndJacobian(contact_entry_[j] + s, contact_in_, contact_out_, *contact_jac_);
+      for (int r = 0; r < 18; ++r) {
+        for (int c = 0; c < 18; ++c) values[start + 54 * r + c] -= (*contact_jac_)(r, c);
+        for (int c = 0; c < 3; ++c) values[v++] = -(*contact_jac_)(r, 18 + c);
+      }
+    }
+  }
+}
+
+// The same layout as the AutoDiff path above, from AnalyticDynamicsJacobian.
+void FullBodyDynamicsConstraint::AnalyticJacobian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                                                  Eigen::Ref<Eigen::VectorXd> values) const {
+  Eigen::Index v = 0;
+  for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
+    const Knot& knot = knots_[j];
+    GatherRnea(x_local, knot);
+    analytic_.Rnea(knot.interval, rnea_in_, out_, *rnea_jac_);
+    const Eigen::Index start = v;
+    for (int r = 0; r < 18; ++r) {
+      for (int c = 0; c < 54; ++c) values[v++] = (*rnea_jac_)(r, c);
+    }
+    for (int i = 0; i < 12; ++i) values[v++] = -1.0;
+    for (int s = 0; s < static_cast<int>(knot.forces.size()); ++s) {
+      analytic_.Contact(knot.foot_frames[s], x_local.segment<3>(knot.forces[s]), contact_out_,
+                        *contact_jac_);
       for (int r = 0; r < 18; ++r) {
         for (int c = 0; c < 18; ++c) values[start + 54 * r + c] -= (*contact_jac_)(r, c);
         for (int c = 0; c < 3; ++c) values[v++] = -(*contact_jac_)(r, 18 + c);

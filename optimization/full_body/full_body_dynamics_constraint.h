@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "optimization/full_body/analytic_dynamics_jacobian.h"
 #include "optimization/full_body/dynamics_residual.h"
 #include "optimization/nlp/autodiff_function.h"
 #include "optimization/nlp/constraint_set.h"
@@ -14,11 +15,14 @@ namespace caper::opt {
 
 /// The dynamics (4) per interval k (see dynamics_residual.h):
 ///   RNEA(q_k, v_k, (v_{k+1} − v_k)/dt) [+ friction] − S τ_k − Σ_s J_s(q_k)ᵀ F_s,k = 0,
-/// with exact first derivatives: the RNEA part by AutoDiff over its 54 inputs, each foot's
-/// contact term by AutoDiff over its 21, −S τ_k exactly. x_local is the full-body x (all four
-/// variable sets, so local indices are global).
+/// with exact first derivatives: by hand (analytic_dynamics_jacobian.h, the default) or, as the
+/// reference, the RNEA part by AutoDiff over its 54 inputs and each foot's contact term by AutoDiff
+/// over its 21; −S τ_k exactly. x_local is the full-body x (all four variable sets, so local
+/// indices are global).
 class FullBodyDynamicsConstraint final : public ConstraintSet {
  public:
+  enum class JacobianMethod { kAnalytic, kAutoDiff };
+
   struct Knot {
     int interval = 0;
     int q = 0, v = 0, v_next = 0, tau = 0;  // first indices of x_k, v_k, v_{k+1}, τ_k
@@ -27,7 +31,8 @@ class FullBodyDynamicsConstraint final : public ConstraintSet {
   };
 
   FullBodyDynamicsConstraint(std::string name, std::vector<std::string> variable_sets,
-                             std::shared_ptr<const FullBodyKnotData> data, std::vector<Knot> knots);
+                             std::shared_ptr<const FullBodyKnotData> data, std::vector<Knot> knots,
+                             JacobianMethod method = JacobianMethod::kAnalytic);
 
   void Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_local,
                 Eigen::Ref<Eigen::VectorXd> g) const override;
@@ -41,10 +46,15 @@ class FullBodyDynamicsConstraint final : public ConstraintSet {
   void GatherRnea(const Eigen::Ref<const Eigen::VectorXd>& x, const Knot& knot) const;
   void GatherContact(const Eigen::Ref<const Eigen::VectorXd>& x, const Knot& knot, int s) const;
 
+  void AnalyticJacobian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                        Eigen::Ref<Eigen::VectorXd> values) const;
+
   std::vector<Knot> knots_;
+  JacobianMethod method_;
   std::vector<int> contact_entry_;  // first ContactGeneralizedForce entry of each knot
   Rnea rnea_;
   Contact contact_;
+  AnalyticDynamicsJacobian analytic_;
   mutable Rnea::Input rnea_in_;
   mutable Contact::Input contact_in_;
   mutable Rnea::Output out_, contact_out_;
