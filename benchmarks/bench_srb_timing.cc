@@ -1,5 +1,6 @@
-// SRB contact-timing optimization (problem (2)) on the shipped tasks: solve time, Ipopt iterations
-// and time per iteration, with the exact Hessian and with Ipopt's limited-memory approximation.
+// SRB contact-timing optimization (problem (2)) on the shipped tasks: solve time (Ipopt's wall time
+// and the process CPU time, which differ on a loaded machine), Ipopt iterations and CPU time per
+// iteration, with the exact Hessian and with Ipopt's limited-memory approximation.
 // Prints a Markdown table (the one in RESULTS.md, "SRB timing"). A plain timing program: each
 // solve is run once (they take seconds), capped at --cap seconds of CPU time.
 //
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -113,9 +115,9 @@ int main(int argc, char** argv) {
   }
   if (tasks.empty()) tasks = caper::opt::BuiltinTaskNames();
   std::printf(
-      "| task | Hessian | status | iterations | solve time (s) | ms / iteration | "
+      "| task | Hessian | status | iterations | solve time (s) | CPU (s) | ms / iteration | "
       "T_i (10 ms) | max viol. | max SO(3) err. |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : tasks) {
     const caper::opt::JumpTask task = caper::opt::LoadTask(name);
     for (HessianMode mode : {HessianMode::kExact, HessianMode::kLimitedMemory}) {
@@ -123,13 +125,16 @@ int main(int argc, char** argv) {
       caper::opt::SrbTimingOptions options = base;
       options.hessian = mode;
       options.solver.max_wall_time_s = cap;
+      // Process CPU time beside Ipopt's wall time: on a shared, loaded machine the two differ.
+      const std::clock_t cpu_start = std::clock();
       const caper::opt::SrbPlan plan = caper::opt::SolveSrbTiming(task, options);
+      const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       const auto& r = plan.report;
-      std::printf("| %s | %s | %s | %d | %.2f | %.1f | %s | %.1e | %.1e |\n", name.c_str(),
+      std::printf("| %s | %s | %s | %d | %.2f | %.2f | %.1f | %s | %.1e | %.1e |\n", name.c_str(),
                   mode == HessianMode::kExact ? "exact" : "L-BFGS",
                   plan.ok() ? "solved" : r.backend_status.c_str(), r.iterations, r.solve_time_s,
-                  r.iterations > 0 ? 1e3 * r.solve_time_s / r.iterations : 0.0,
-                  Timings(plan).c_str(), r.max_constraint_violation, r.max_so3_error);
+                  cpu, r.iterations > 0 ? 1e3 * cpu / r.iterations : 0.0, Timings(plan).c_str(),
+                  r.max_constraint_violation, r.max_so3_error);
       std::fflush(stdout);
     }
   }
