@@ -239,6 +239,7 @@ json ReplayJson(const ReplayFrames& frames) {
     return p;
   };
   out["camera_azimuth_deg"] = frames.SideOnAzimuthDeg();
+  out["source"] = frames.source;
   out["base_path"] = path(frames.base_path);
   out["ref_path"] = path(frames.ref_path);
   return out;

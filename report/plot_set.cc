@@ -128,7 +128,7 @@ std::vector<std::array<double, 3>> ContinuousEuler(const std::vector<double>& qx
 
 PlotSet BuildPlotSet(const RunData& run) {
   PlotSet set;
-  const CsvTable* base = run.state            ? &*run.state
+  const CsvTable* base = run.Motion()         ? run.Motion()
                          : run.torque         ? &*run.torque
                          : run.mode           ? &*run.mode
                          : run.contact_forces ? &*run.contact_forces
@@ -145,9 +145,11 @@ PlotSet BuildPlotSet(const RunData& run) {
   };
   const auto legs = Legs(run.joints);
 
-  if (run.state) {
-    const CsvTable& s = *run.state;
-    Plot com{"com", "com", "Base position vs SRB reference", "m", {}, {}};
+  // Without a simulation log the plan's motion is plotted, and says so in every title.
+  const std::string planned = run.MotionIsPlan() ? "Planned: " : "";
+  if (const CsvTable* motion = run.Motion()) {
+    const CsvTable& s = *motion;
+    Plot com{"com", "com", planned + "Base position vs SRB reference", "m", {}, {}};
     const char* axes[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
       add(s, axes[i], axes[i], Thin::kSample);
@@ -162,7 +164,7 @@ PlotSet BuildPlotSet(const RunData& run) {
 
     Plot rpy{"orientation",
              "orientation",
-             "Body orientation (ZYX Euler, unwrapped) vs reference",
+             planned + "Body orientation (ZYX Euler, unwrapped) vs reference",
              "deg",
              {},
              {}};
@@ -199,7 +201,8 @@ PlotSet BuildPlotSet(const RunData& run) {
     set.plots.push_back(rpy);
 
     for (const auto& [leg, indices] : legs) {
-      Plot joints{"joints_" + leg, "joints", leg + " joint angles vs q_des", "rad", {}, {}};
+      Plot joints{"joints_" + leg, "joints", planned + leg + " joint angles vs q_des",
+                  "rad",           {},       {}};
       for (std::size_t n = 0; n < indices.size(); ++n) {
         const std::string& j = run.joints[indices[n]];
         const char* color = kJointColors[n % 3];
@@ -213,13 +216,18 @@ PlotSet BuildPlotSet(const RunData& run) {
       set.plots.push_back(joints);
     }
   }
-  if (run.torque) {
+  // Applied torques (torque.csv), else the plan's (joint_plan.csv, <joint>_tau).
+  const CsvTable* torques = run.torque ? &*run.torque : run.MotionIsPlan() ? run.Motion() : nullptr;
+  if (torques) {
+    const std::string suffix = run.torque ? "" : "_tau";
     for (const auto& [leg, indices] : legs) {
-      Plot torque{"torque_" + leg, "torques", leg + " joint torques", "N·m", {}, {}};
+      Plot torque{
+          "torque_" + leg, "torques", (run.torque ? "" : "Planned: ") + leg + " joint torques",
+          "N·m",           {},        {}};
       for (std::size_t n = 0; n < indices.size(); ++n) {
         const std::string& j = run.joints[indices[n]];
         const char* color = kJointColors[n % 3];
-        add(*run.torque, j, j + "_tau", Thin::kPeak);
+        add(*torques, j + suffix, j + "_tau", Thin::kPeak);
         torque.lines.push_back({j + "_tau", Part(j), color});
         if (run.reference) {
           add(*run.reference, j + "_tau_des", j + "_tau_des", Thin::kPeak);

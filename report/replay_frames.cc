@@ -57,14 +57,15 @@ std::string RoleOf(const mb::CollisionGeometry& g) {
 
 ReplayFrames ComputeReplayFrames(const mb::Model& model, const RunData& run, double rate_hz) {
   if (!(rate_hz > 0)) throw std::invalid_argument("ComputeReplayFrames: rate_hz must be > 0");
-  if (!run.state || run.state->rows() == 0) {
-    throw ReportInputError(run.PathOf("state.csv") + ": missing or empty (nothing to replay)");
+  if (!run.Motion() || run.Motion()->rows() == 0) {
+    throw ReportInputError(run.PathOf("state.csv") +
+                           ": missing or empty, and no joint_plan.csv (nothing to replay)");
   }
   if (!model.floating_base || model.joint_type.size() < 2 ||
       model.joint_type[1] != mb::JointType::kFree) {
     throw std::invalid_argument("ComputeReplayFrames: the model has no floating base");
   }
-  const CsvTable& state = *run.state;
+  const CsvTable& state = *run.Motion();
   // Where each of the run's joints sits in q.
   std::vector<int> q_index;
   for (const std::string& joint : run.joints) {
@@ -84,6 +85,7 @@ ReplayFrames ComputeReplayFrames(const mb::Model& model, const RunData& run, dou
   }
 
   ReplayFrames out;
+  out.source = run.MotionIsPlan() ? "plan" : "simulation";
   for (const mb::CollisionGeometry& g : model.collisions) {
     ReplayShape shape;
     shape.name = g.name.empty() ? g.link : g.link + "/" + g.name;

@@ -22,6 +22,7 @@ struct ReplayShape {
 /// The robot's collision shapes placed in the world at uniformly spaced instants of state.csv,
 /// from the model's forward kinematics, plus what the replay shows beside them at those instants.
 struct ReplayFrames {
+  std::string source = "simulation";  ///< "simulation" (state.csv) or "plan" (joint_plan.csv)
   std::vector<ReplayShape> shapes;
   std::vector<double> times;   ///< s, uniform
   std::vector<double> poses;   ///< per frame, per shape: x, y, z, qx, qy, qz, qw (world)
@@ -41,10 +42,10 @@ struct ReplayFrames {
   Eigen::Matrix3d Rotation(int frame, int shape) const;
 };
 
-/// The frames of `run` at `rate_hz` (the last logged instant is always a frame). Joint names of the
-/// run map to model joints `<name>_joint` or `<name>`; the model must have a floating base.
-/// Throws ReportInputError if run has no state.csv or a joint of the run is not in the model, and
-/// std::invalid_argument if rate_hz <= 0.
+/// The frames of `run` at `rate_hz`, from state.csv (or, without one, joint_plan.csv) (the last
+/// logged instant is always a frame). Joint names of the run map to model joints `<name>_joint` or
+/// `<name>`; the model must have a floating base. Throws ReportInputError if run has neither log or
+/// a joint of the run is not in the model, and std::invalid_argument if rate_hz <= 0.
 ReplayFrames ComputeReplayFrames(const multibody::Model& model, const RunData& run, double rate_hz);
 
 /// Index of the last row of `time` (ascending) at or before t; 0 if t precedes it.

@@ -36,7 +36,7 @@ ReportResult WriteReport(const std::string& run_dir, const ReportOptions& option
   result.verdict = JudgeRun(run, peaks);
 
   std::unique_ptr<ReplayFrames> frames;
-  if (run.state && run.state->rows() > 0) {
+  if (run.Motion() && run.Motion()->rows() > 0) {
     const multibody::Model model =
         multibody::ModelFromUrdfFile(options.urdf.empty() ? a1::A1UrdfPath() : options.urdf);
     frames =

@@ -42,6 +42,18 @@ std::vector<std::string> ModeColumns(const std::vector<std::string>& feet) {
   return names;
 }
 
+std::vector<std::string> JointPlanColumns(const std::vector<std::string>& joints) {
+  std::vector<std::string> names{"time", "x", "y", "z", "qx", "qy", "qz", "qw"};
+  names.insert(names.end(), joints.begin(), joints.end());
+  for (const std::string& j : joints) names.push_back(j + "_tau");
+  return names;
+}
+
+const CsvTable* RunData::Motion() const {
+  if (state) return &*state;
+  return joint_plan ? &*joint_plan : nullptr;
+}
+
 std::string RunData::PathOf(const std::string& name) const {
   return (fs::path(dir) / name).string();
 }
@@ -122,6 +134,7 @@ RunData LoadRun(const std::string& dir) {
   run.torque = ReadLog(run, "torque.csv", torque_columns);
   run.contact_forces = ReadLog(run, "contact_forces.csv", ContactForceColumns(run.feet));
   run.mode = ReadLog(run, "mode.csv", ModeColumns(run.feet));
+  run.joint_plan = ReadLog(run, "joint_plan.csv", JointPlanColumns(run.joints));
   return run;
 }
 

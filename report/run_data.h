@@ -12,8 +12,8 @@ namespace caper::report {
 
 /// One run directory as written by `caper run` / `caper simulate`, read and checked:
 /// summary.json (required) and the simulation logs state.csv, reference.csv, torque.csv,
-/// contact_forces.csv, mode.csv (each optional: a failed run may stop before simulating, but a file
-/// that is there must have its columns).
+/// contact_forces.csv, mode.csv, and the plan joint_plan.csv (each optional: a failed run may stop
+/// before simulating, but a file that is there must have its columns).
 struct RunData {
   std::string dir;
   nlohmann::json summary;  ///< summary.json as read
@@ -23,6 +23,13 @@ struct RunData {
   double torque_limit = 33.5;       ///< N·m
   double speed_limit = 21.0;        ///< rad/s
   std::optional<CsvTable> state, reference, torque, contact_forces, mode;
+  /// The full-body plan at its knots (optional): replayed and plotted when there is no state.csv.
+  std::optional<CsvTable> joint_plan;
+
+  /// The motion to replay: state.csv, else joint_plan.csv, else null.
+  const CsvTable* Motion() const;
+  /// True when Motion() is the plan (the run has no simulation log).
+  bool MotionIsPlan() const { return !state && joint_plan; }
 
   /// The path of `name` inside dir.
   std::string PathOf(const std::string& name) const;
@@ -37,6 +44,7 @@ struct RunData {
 RunData LoadRun(const std::string& dir);
 
 /// The columns each log must have, for the given foot and joint names.
+std::vector<std::string> JointPlanColumns(const std::vector<std::string>& joints);
 std::vector<std::string> StateColumns(const std::vector<std::string>& joints);
 std::vector<std::string> ReferenceColumns(const std::vector<std::string>& joints);
 std::vector<std::string> ContactForceColumns(const std::vector<std::string>& feet);

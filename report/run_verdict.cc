@@ -69,7 +69,10 @@ RunVerdict JudgeRun(const RunData& run, const RunPeaks& peaks) {
     if (contact != simulation->end() && contact->is_boolean() && contact->get<bool>()) {
       verdict.warnings.push_back("The trunk or a knee touched the terrain (body_contact)");
     }
-    if (!run.state) verdict.warnings.push_back("No state.csv: nothing to replay");
+    if (!run.state) {
+      verdict.warnings.push_back(run.joint_plan ? "No state.csv: the replay shows the plan"
+                                                : "No state.csv: nothing to replay");
+    }
   }
   CheckLimit(Section(run, "full_body"), "max_torque_nm", run.torque_limit, "Planned peak torque",
              "N·m", verdict);

@@ -111,6 +111,30 @@ TEST(ReportTest, FailedSimulationQuotesItsReason) {
   EXPECT_NE(html.find("the trunk hit the ground at t = 0.71 s"), std::string::npos);
 }
 
+TEST(ReportTest, WithoutSimulationLogsThePlanIsReplayedAndPlotted) {
+  const std::string dir = testing::FreshTestDir();
+  testing::SyntheticRunOptions options;
+  options.write_logs = false;
+  options.write_plan = true;
+  testing::WriteSyntheticRun(dir, options);
+  nlohmann::json summary = testing::SyntheticSummary(options);
+  summary.erase("simulation");
+  std::ofstream(fs::path(dir) / "summary.json") << summary.dump();
+  const ReportResult result = WriteReport(dir);
+  EXPECT_EQ(result.verdict.level, "failed");
+  const std::string html = ReadAll(result.html_path);
+  EXPECT_NE(html.find("\"source\":\"plan\""), std::string::npos);
+  EXPECT_NE(html.find("Planned: FR joint torques"), std::string::npos);
+  // Base, orientation, joints, torques and the strip: from the plan; no speeds, forces or mode.
+  std::vector<std::string> names;
+  for (const std::string& path : result.png_paths) names.push_back(fs::path(path).stem());
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"com", "orientation", "joints", "torques", "snapshots"}));
+  for (const std::string& path : result.png_paths) {
+    EXPECT_GT(testing::AnalyzePng(path).ink_fraction, 0.02) << path;
+  }
+}
+
 std::string InputError(const std::string& dir) {
   try {
     WriteReport(dir);

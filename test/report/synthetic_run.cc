@@ -64,17 +64,28 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& option
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(fs::path(dir) / "summary.json") << SyntheticSummary(options).dump(2);
-  if (!options.write_logs) return;
+  if (!options.write_logs && !options.write_plan) return;
 
   std::vector<std::string> joints;
   for (const char* f : kFeet) {
     for (const char* p : kParts) joints.push_back(std::string(f) + "_" + p);
   }
-  std::ofstream state(fs::path(dir) / "state.csv");
-  std::ofstream reference(fs::path(dir) / "reference.csv");
-  std::ofstream torque(fs::path(dir) / "torque.csv");
-  std::ofstream forces(fs::path(dir) / "contact_forces.csv");
-  std::ofstream mode(fs::path(dir) / "mode.csv");
+  // Streams not asked for write to a null buffer (a failed-state ofstream discards output).
+  auto open = [&](const char* name, bool wanted) {
+    return wanted ? std::ofstream(fs::path(dir) / name) : std::ofstream();
+  };
+  std::ofstream state = open("state.csv", options.write_logs);
+  std::ofstream reference = open("reference.csv", options.write_logs);
+  std::ofstream torque = open("torque.csv", options.write_logs);
+  std::ofstream forces = open("contact_forces.csv", options.write_logs);
+  std::ofstream mode = open("mode.csv", options.write_logs);
+  std::ofstream plan = open("joint_plan.csv", options.write_plan);
+  plan << "time,x,y,z,qx,qy,qz,qw";
+  for (const auto& j : joints) plan << "," << j;
+  plan << ",vx,vy,vz,wx,wy,wz";
+  for (const auto& j : joints) plan << "," << j << "_v";
+  for (const auto& j : joints) plan << "," << j << "_tau";
+  plan << "\n";
   state << "time,x,y,z,qx,qy,qz,qw";
   for (const auto& j : joints) state << "," << j;
   state << ",vx,vy,vz,wx,wy,wz";
@@ -142,6 +153,14 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& option
       forces << "," << (flight ? 0.0 : 2.0) << "," << (leg % 2 ? 0.5 : -0.5) << "," << fz;
     }
     forces << "\n";
+    if (k % 10 == 0) {
+      plan << t << "," << x << ",0," << z << ",0," << qy << ",0," << qw;
+      for (double value : q) plan << "," << value;
+      plan << ",0.5,0,0.1,0," << (flight ? -1.0 : 0.0) << ",0";
+      for (double value : v) plan << "," << value;
+      for (double value : tau) plan << "," << value;
+      plan << "\n";
+    }
     const int c = flight ? 0 : 1;
     mode << t << "," << (t >= touchdown ? 1 : 0) << "," << c << "," << c << "," << c << "," << c
          << "\n";

@@ -14,7 +14,8 @@ struct SyntheticRunOptions {
   double duration_s = 1.2;
   bool success = true;
   double peak_torque_nm = 25.0;  ///< set above 33.5 to exercise the violation highlight
-  bool write_logs = true;        ///< false: summary.json only (a run that failed before simulating)
+  bool write_logs = true;   ///< false: no simulation logs (a run that failed before simulating)
+  bool write_plan = false;  ///< joint_plan.csv at 10 ms knots
 };
 
 /// The summary.json of the synthetic run (written by WriteSyntheticRun).

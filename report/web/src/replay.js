@@ -82,6 +82,11 @@ export function initReplay(container, data, state, onTime) {
   view.className = 'replay-view';
   container.appendChild(view);
   const ui = buildControls(container, duration);
+  if (replay.source === 'plan') {
+    container.insertAdjacentHTML('afterbegin',
+      '<p class="missing" id="replay-source">No simulation log: this replays the plan ' +
+      '(joint_plan.csv), not a simulation.</p>');
+  }
 
   let renderer = null;
   if (webglAvailable()) {
