@@ -4,23 +4,32 @@
 // end state, and for the double flips ∫Ω along the flip axis = 4π within 5 %. The full-size
 // solves (and the re-integration by RK4) are srb_timing_full_slow_test.cc.
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "framework/math/so3.h"
 #include "models/a1/a1_srb_model.h"
+#include "models/contact/terrain.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
+#include "optimization/srb_timing/srb_transcription.h"
 #include "test/optimization/srb_timing/srb_test_tasks.h"
 
 namespace caper::opt {
 namespace {
 
 constexpr double kTolerance = 1e-6;
+
+bool InContact(const JumpTask& task, int phase, int foot) {
+  const std::vector<std::string>& stance = task.phases[phase].stance_feet;
+  return std::find(stance.begin(), stance.end(), task.feet[foot]) != stance.end();
+}
 
 class ShippedTaskReducedTest : public ::testing::TestWithParam<std::string> {};
 
@@ -108,6 +117,37 @@ TEST(ShippedTasksTest, ThereAreEightTasksAndTwoDoubleFlips) {
   }
   EXPECT_EQ(BuiltinTaskNames().size(), 8u);
   EXPECT_EQ(flips, 2);
+}
+
+// The terrain under the initial guess sets the clearance heights (SrbTranscription), so the guess
+// must keep the COM above the terrain, and near its stance feet: |p_f - p| <= |c̄| + r is (2c)
+// without the rotation, which the guess spins up while the feet stand. (A COM moving linearly
+// to the target sank into the double barrel roll's 0.9 m box and made the problem infeasible.)
+TEST(ShippedTasksTest, InitialGuessClearsTheTerrainAndStaysNearTheStanceFeet) {
+  for (const std::string& name : BuiltinTaskNames()) {
+    const JumpTask task = LoadTask(name);
+    SrbTimingOptions options;
+    options.knot_scale = 0.5;
+    SrbTranscription transcription(task, options);
+    const SrbKnotTrajectory guess = transcription.Extract(transcription.program().InitialValues());
+    contact::Terrain terrain;
+    for (const Platform& p : task.platforms) terrain.AddBox(p.center, 0.5 * p.size);
+    for (int k = 0; k <= guess.num_intervals(); ++k) {
+      const Eigen::Vector3d p = guess.position.col(k);
+      EXPECT_GE(p.z(), terrain.HeightAt(p.x(), p.y()) + task.min_body_clearance - 1e-9)
+          << name << " knot " << k;
+    }
+    for (int k = 0; k < guess.num_intervals(); ++k) {
+      for (size_t s = 0; s < task.feet.size(); ++s) {
+        if (!InContact(task, guess.interval_phase[k], static_cast<int>(s))) continue;
+        const FootWorkspace& w = task.foot_workspaces[s];
+        for (int j : {k, k + 1}) {
+          const double reach = (guess.contact_positions[k].col(s) - guess.position.col(j)).norm();
+          EXPECT_LE(reach, w.center.norm() + w.radius) << name << " " << task.feet[s] << " " << j;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
