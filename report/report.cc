@@ -43,7 +43,8 @@ ReportResult WriteReport(const std::string& run_dir, const ReportOptions& option
         std::make_unique<ReplayFrames>(ComputeReplayFrames(model, run, options.replay_rate_hz));
   }
 
-  const fs::path plots_dir = fs::path(run_dir) / "plots";
+  // Absolute, so that plots/*.gp can be re-run by hand from any folder.
+  const fs::path plots_dir = fs::absolute(fs::path(run_dir) / "plots");
   std::vector<std::string> png_names;
   if (options.png) {
     for (const std::string& group : plots.Groups()) png_names.push_back("plots/" + group + ".png");

@@ -1,8 +1,9 @@
 // Loads a report.html in headless Chromium with the network off and checks it works:
 //   node browser_check.mjs --chromium PATH --page report.html --screenshot out.png
 // Prints one JSON object: {ok, console_errors, page_errors, blocked_requests, webgl, time_before,
-// time_after, verdict, plots, failure} and exits 0 when ok (no console error, no page error, no
-// request left the file, the replay advanced after pressing Play), 1 otherwise.
+// time_after, verdict, plots, failure, ms (milliseconds from the start to each step)} and exits 0 when ok (no console error, no page error, no
+// request left the file, the replay advanced after pressing Play), 1 otherwise. --play-ms: how
+// long to let it play after it has started moving, before the screenshot.
 // Runs from the build tree's report/web folder, where npm installed puppeteer-core.
 
 import path from 'node:path';
@@ -17,12 +18,14 @@ function argument(name, fallback) {
 const chromium = argument('--chromium', '/usr/bin/chromium');
 const page_path = path.resolve(argument('--page', 'report.html'));
 const screenshot = argument('--screenshot', '');
-const play_ms = Number(argument('--play-ms', '800'));
+const play_ms = Number(argument('--play-ms', '300'));
 
 const result = {
   ok: false, console_errors: [], page_errors: [], blocked_requests: [], webgl: false,
-  time_before: null, time_after: null, verdict: null, plots: 0, failure: '',
+  time_before: null, time_after: null, verdict: null, plots: 0, failure: '', ms: {},
 };
+const t_start = Date.now();
+const lap = (name) => { result.ms[name] = Date.now() - t_start; };
 
 let browser = null;
 try {
@@ -42,6 +45,7 @@ try {
     ],
     defaultViewport: { width: 1400, height: 1800 },
   });
+  lap('launched');
   const page = await browser.newPage();
   await page.setOfflineMode(true);
   await page.setRequestInterception(true);
@@ -63,6 +67,7 @@ try {
 
   await page.goto(pathToFileURL(page_path).href, { waitUntil: 'load', timeout: 20000 });
   await page.waitForSelector('body[data-ready="1"]', { timeout: 10000 });
+  lap('ready');
   const readTime = () => page.$eval('#replay-time', (e) => Number(e.dataset.time)).catch(() => null);
   result.verdict = await page.$eval('#verdict', (e) => e.dataset.verdict).catch(() => null);
   result.plots = await page.$$eval('.plot', (list) => list.length);
@@ -71,10 +76,17 @@ try {
   result.time_before = await readTime();
   if (has_replay) {
     await page.click('#replay-play');
+    // Wait for the replay to move (a loaded machine throttles animation frames), then a little
+    // longer so that the screenshot shows it playing.
+    const start = result.time_before;
+    await page.waitForFunction((t) => window.caperReplay.time > t + 0.05, { timeout: 15000 }, start)
+      .catch(() => {});
     await new Promise((resolve) => setTimeout(resolve, play_ms));
     result.time_after = await readTime();
+    lap('played');
   }
   if (screenshot) await page.screenshot({ path: screenshot, fullPage: false });
+  lap('screenshot');
 
   const problems = [];
   if (result.console_errors.length) problems.push('console errors');
