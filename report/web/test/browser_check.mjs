@@ -1,9 +1,10 @@
 // Loads a report.html in headless Chromium with the network off and checks it works:
 //   node browser_check.mjs --chromium PATH --page report.html --screenshot out.png
 // Prints one JSON object: {ok, console_errors, page_errors, blocked_requests, webgl, time_before,
-// time_after, verdict, plots, failure, ms (milliseconds from the start to each step)} and exits 0 when ok (no console error, no page error, no
-// request left the file, the replay advanced after pressing Play), 1 otherwise. --play-ms: how
-// long to let it play after it has started moving, before the screenshot.
+// time_after, verdict, plots, failure, ms (milliseconds from the start to each step)} and exits 0
+// when ok (no console error, no page error, no request left the file, the replay advanced after
+// pressing Play), 1 otherwise. --play-ms: how long to let it play after it has started moving,
+// before the screenshot.
 // Runs from the build tree's report/web folder, where npm installed puppeteer-core.
 
 import path from 'node:path';
