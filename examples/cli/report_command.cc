@@ -49,8 +49,9 @@ void AddReportCommand(CLI::App& app) {
   auto options = std::make_shared<ReportCommandOptions>();
   CLI::App* command = app.add_subcommand(
       "report", "Write report.html (3D replay, plots) and plots/*.png for a run directory");
-  command->add_option("dir", options->dir, "A run directory (summary.json and the CSV logs)")
-      ->required();
+  // Not ->required(): a missing DIR is bad input like any other (exit 2, one line), not CLI11's
+  // 106.
+  command->add_option("dir", options->dir, "A run directory (summary.json and the CSV logs)");
   command->add_flag("--json", options->json, "Print the written paths as JSON");
   command->add_flag("--no-png", options->no_png, "Skip the PNGs (no gnuplot needed)");
   command->add_flag("--no-html", options->no_html, "Skip report.html");
@@ -59,6 +60,10 @@ void AddReportCommand(CLI::App& app) {
   command->add_option("--rate", options->rate_hz, "Replay frames per second of motion")
       ->check(CLI::Range(1.0, 1000.0));
   command->callback([options]() {
+    if (options->dir.empty()) {
+      std::cerr << "caper report: missing DIR (usage: caper report DIR; see --help)\n";
+      throw CLI::RuntimeError(2);
+    }
     try {
       Run(*options);
     } catch (const report::ReportInputError& e) {

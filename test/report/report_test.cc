@@ -177,6 +177,8 @@ int RunCli(const std::string& arguments, std::string* err) {
 TEST(ReportTest, CliExitCodes) {
   const std::string dir = testing::FreshTestDir();
   std::string err;
+  EXPECT_EQ(RunCli("", &err), 2);
+  EXPECT_EQ(err, "caper report: missing DIR (usage: caper report DIR; see --help)\n");
   EXPECT_EQ(RunCli(dir + "/nope", &err), 2);
   EXPECT_EQ(err, "caper report: " + dir + "/nope: not a run directory\n");
   std::ofstream(fs::path(dir) / "summary.json") << "[1, 2";
