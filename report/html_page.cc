@@ -1,6 +1,8 @@
 #include "report/html_page.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -288,10 +290,34 @@ std::string EscapeHtml(const std::string& text) {
   return out;
 }
 
+std::string Base64(const std::string& bytes) {
+  static const char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    uint32_t chunk = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      chunk = (chunk << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    }
+    for (std::size_t k = 0; k < 4; ++k) {
+      out += k <= n ? kDigits[(chunk >> (18 - 6 * k)) & 63] : '=';
+    }
+  }
+  return out;
+}
+
 std::string RenderHtmlPage(const RunData& run, const PlotSet& plots, const ReplayFrames* frames,
                            const RunPeaks& peaks, const RunVerdict& verdict,
-                           const std::vector<std::string>& png_files) {
+                           const std::vector<std::string>& png_files,
+                           const std::string& snapshot_png) {
   std::string body = SummaryHtml(run, peaks, verdict);
+  if (!snapshot_png.empty()) {
+    body += "<h2>Motion snapshots</h2>\n<img id=\"snapshots\" class=\"snapshots\" alt=\"" +
+            EscapeHtml(run.task) +
+            ": the robot at evenly spaced instants\" src=\"data:image/png;base64," +
+            Base64(snapshot_png) + "\">\n";
+  }
   // The replay and the plots side by side on a wide screen (the replay stays in view while the
   // plots scroll), one above the other on a narrow one.
   body += "<h2>Replay and plots</h2>\n";

@@ -1,7 +1,9 @@
 #include "report/report.h"
 
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 
@@ -24,6 +26,11 @@ void WriteFile(const fs::path& path, const std::string& text) {
   out << text;
   out.close();
   if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 }  // namespace
@@ -50,30 +57,42 @@ ReportResult WriteReport(const std::string& run_dir, const ReportOptions& option
     for (const std::string& group : plots.Groups()) png_names.push_back("plots/" + group + ".png");
     if (frames) png_names.push_back("plots/snapshots.png");
   }
+  // PNGs first, so that the page can show the snapshot strip; a gnuplot failure still leaves the
+  // page (without the strip), and is thrown after it is written.
+  std::exception_ptr png_error;
+  std::string strip_png;
+  if (options.png && !png_names.empty()) {
+    try {
+      fs::create_directories(plots_dir);
+      std::vector<std::string> scripts;
+      if (!plots.empty()) {
+        scripts.push_back((plots_dir / "plots.gp").string());
+        WriteFile(scripts.back(), PlotsScript(plots, run.task, plots_dir.string()));
+      }
+      if (frames) {
+        SnapshotStripOptions strip;
+        strip.count = options.snapshots;
+        scripts.push_back((plots_dir / "snapshots.gp").string());
+        WriteFile(scripts.back(),
+                  SnapshotStripScript(*frames, run, (plots_dir / "snapshots.png").string(), strip));
+      }
+      RunGnuplot(options.gnuplot, scripts);
+      for (const std::string& name : png_names) {
+        result.png_paths.push_back((fs::path(run_dir) / name).string());
+      }
+      if (frames) strip_png = ReadFile(plots_dir / "snapshots.png");
+    } catch (const std::exception&) {
+      png_error = std::current_exception();
+      png_names.clear();
+    }
+  }
   if (options.html) {
     const fs::path html = fs::path(run_dir) / "report.html";
-    WriteFile(html, RenderHtmlPage(run, plots, frames.get(), peaks, result.verdict, png_names));
+    WriteFile(html, RenderHtmlPage(run, plots, frames.get(), peaks, result.verdict, png_names,
+                                   strip_png));
     result.html_path = html.string();
   }
-  if (options.png && !png_names.empty()) {
-    fs::create_directories(plots_dir);
-    std::vector<std::string> scripts;
-    if (!plots.empty()) {
-      scripts.push_back((plots_dir / "plots.gp").string());
-      WriteFile(scripts.back(), PlotsScript(plots, run.task, plots_dir.string()));
-    }
-    if (frames) {
-      SnapshotStripOptions strip;
-      strip.count = options.snapshots;
-      scripts.push_back((plots_dir / "snapshots.gp").string());
-      WriteFile(scripts.back(),
-                SnapshotStripScript(*frames, run, (plots_dir / "snapshots.png").string(), strip));
-    }
-    RunGnuplot(options.gnuplot, scripts);
-    for (const std::string& name : png_names) {
-      result.png_paths.push_back((fs::path(run_dir) / name).string());
-    }
-  }
+  if (png_error) std::rethrow_exception(png_error);
   return result;
 }
 

@@ -29,7 +29,8 @@ struct ReportResult {
 /// Reads run directory `run_dir` and writes its report into it.
 /// Throws ReportInputError for bad input (see LoadRun: a missing directory or summary.json,
 /// garbled JSON, a CSV without a contract column) and std::runtime_error if a file cannot be
-/// written or gnuplot fails. The HTML is written before the PNGs, so a gnuplot failure leaves it.
+/// written or gnuplot fails. A gnuplot failure still leaves report.html (without the snapshot strip
+/// it would embed): the error is thrown after the page is written.
 ReportResult WriteReport(const std::string& run_dir, const ReportOptions& options = {});
 
 }  // namespace caper::report

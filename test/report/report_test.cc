@@ -35,6 +35,8 @@ TEST(ReportTest, WritesHtmlAndNonBlankPngs) {
   EXPECT_NE(html.find("data-verdict=\"ok\""), std::string::npos);
   EXPECT_NE(html.find("Jump succeeded: landed 0.021 m from the target"), std::string::npos);
   EXPECT_NE(html.find("synthetic_hop"), std::string::npos);
+  // The snapshot strip is embedded (a PNG's signature in base64), not linked.
+  EXPECT_NE(html.find("src=\"data:image/png;base64,iVBORw0KGgo"), std::string::npos);
   // The description's "<" is escaped in the summary and in the JSON data block.
   EXPECT_EQ(html.find("<not a simulation>"), std::string::npos);
   // Nothing to fetch: no external script, stylesheet or image.
@@ -133,6 +135,23 @@ TEST(ReportTest, WithoutSimulationLogsThePlanIsReplayedAndPlotted) {
   for (const std::string& path : result.png_paths) {
     EXPECT_GT(testing::AnalyzePng(path).ink_fraction, 0.02) << path;
   }
+}
+
+TEST(ReportTest, GnuplotFailureStillLeavesThePage) {
+  const std::string dir = testing::FreshTestDir();
+  testing::WriteSyntheticRun(dir);
+  ReportOptions options;
+  options.gnuplot = "/nonexistent/gnuplot";
+  try {
+    WriteReport(dir, options);
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot run /nonexistent/gnuplot"), std::string::npos)
+        << e.what();
+  }
+  const std::string html = ReadAll((fs::path(dir) / "report.html").string());
+  EXPECT_NE(html.find("data-verdict=\"ok\""), std::string::npos);
+  EXPECT_EQ(html.find("data:image/png"), std::string::npos);
 }
 
 std::string InputError(const std::string& dir) {
