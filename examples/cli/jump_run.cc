@@ -131,6 +131,18 @@ std::vector<std::string> Suffixed(const std::vector<std::string>& names, const s
 
 }  // namespace
 
+void WriteJointPlanCsv(const std::string& dir, const opt::JointPlan& plan) {
+  const std::vector<std::string> joints = JointNames();
+  std::vector<std::string> names{"x", "y", "z", "qx", "qy", "qz", "qw"};
+  names.insert(names.end(), joints.begin(), joints.end());
+  for (const std::string& n : Suffixed(joints, "_tau")) names.push_back(n);
+  std::vector<double> times;
+  for (int k = 0; k < plan.num_knots(); ++k) times.push_back(k * plan.dt);
+  Eigen::MatrixXd columns(plan.q.rows() + plan.joint_torques.rows(), plan.num_knots());
+  columns << plan.q, plan.joint_torques;
+  WriteCsv((fs::path(dir) / "joint_plan.csv").string(), names, times, columns);
+}
+
 int RunGuarded(const char* command, const std::function<int()>& body) {
   const auto one_line = [](std::string message) {
     std::replace(message.begin(), message.end(), '\n', ' ');
@@ -216,6 +228,7 @@ JumpPlans PlanJump(const opt::JumpTask& task, const JumpRunOptions& options) {
     plans.full_body_summary = FullBodySummary(result);
     plans.joint_plan = result.plan;
     opt::SaveJointPlan(plans.joint_plan, (dir / "joint_plan.json").string());
+    WriteJointPlanCsv(dir.string(), plans.joint_plan);
   }
   nlohmann::json saved;
   saved["key"] = plans.ok() ? key : "";  // a failed solve is tried again next time
@@ -304,6 +317,7 @@ nlohmann::ordered_json OutcomeJson(const JumpOutcome& o) {
   j["max_tilt_after_landing_deg"] = o.max_tilt_after_landing_deg;
   j["body_contact"] = o.body_contact;
   j["max_torque_nm"] = o.max_torque_nm;
+  j["max_commanded_torque_nm"] = o.max_commanded_torque_nm;
   j["simulated_time_s"] = o.simulated_time_s;
   j["realtime_factor"] = o.realtime_factor;
   return j;

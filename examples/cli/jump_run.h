@@ -63,6 +63,10 @@ JumpPlans PlanJump(const opt::JumpTask& task, const JumpRunOptions& options);
 /// file and key when something is missing or malformed.
 JumpPlans LoadJumpPlans(const std::string& dir, opt::JumpTask* task);
 
+/// Writes `dir`/joint_plan.csv: time, the configuration (x, y, z, qx, qy, qz, qw, joints) and the
+/// `<joint>_tau` torques per knot (what the report draws when there is no simulation).
+void WriteJointPlanCsv(const std::string& dir, const opt::JointPlan& plan);
+
 /// Writes the 1 kHz CSV logs of a simulation into `dir`.
 void WriteSimulationLogs(const std::string& dir, const opt::SrbPlan& srb,
                          const JumpSimulationResult& result);

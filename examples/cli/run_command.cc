@@ -7,6 +7,7 @@
 #include <string>
 
 #include "examples/cli/jump_run.h"
+#include "report/report.h"
 
 namespace caper::cli {
 namespace {
@@ -19,7 +20,19 @@ struct RunArguments {
   double dt = 0.01;
   double knot_scale = 1.0;
   double max_solve_time = 600.0;
+  bool no_report = false;
 };
+
+// The report of a run folder (report.html and PNGs). A failure to write it is reported, not
+// fatal: the run's own results are already in the folder.
+void WriteRunReport(const std::string& dir, bool quiet) {
+  try {
+    const report::ReportResult r = report::WriteReport(dir);
+    if (!quiet) std::cout << "report: " << r.html_path << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "caper: the report was not written: " << e.what() << "\n";
+  }
+}
 
 void AddPlanningOptions(CLI::App* command, RunArguments* a) {
   command->add_option("task", a->task, "A built-in task name (see `caper tasks`) or a YAML file")
@@ -35,6 +48,7 @@ void AddPlanningOptions(CLI::App* command, RunArguments* a) {
       ->add_option("--max-solve-time", a->max_solve_time,
                    "Wall-time limit of the full-body solve in seconds (default 600)")
       ->check(CLI::PositiveNumber);
+  command->add_flag("--no-report", a->no_report, "Do not write report.html and the PNGs");
 }
 
 JumpRunOptions ToOptions(const RunArguments& a, const opt::JumpTask& task) {
@@ -86,6 +100,7 @@ int Run(const RunArguments& a, bool simulate) {
     if (!a.json) PrintOutcome(result.outcome);
   }
   const nlohmann::ordered_json summary = WriteSummary(options.out_dir, task, plans, simulation);
+  if (!a.no_report) WriteRunReport(options.out_dir, a.json);
   if (a.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
@@ -127,6 +142,7 @@ int Simulate(const SimulateArguments& a) {
   WriteSimulationLogs(a.dir, plans.srb, result);
   const nlohmann::ordered_json summary =
       WriteSummary(a.dir, task, plans, OutcomeJson(result.outcome));
+  WriteRunReport(a.dir, a.json);
   if (a.json) {
     std::cout << summary.dump(2) << "\n";
   } else {

@@ -3,8 +3,9 @@
 namespace caper {
 
 // Discrete state: [mode, contact_0, ..., contact_{n-1}].
-ContactDetector::ContactDetector(int num_feet, double threshold, double period)
-    : num_feet_(num_feet), threshold_(threshold) {
+ContactDetector::ContactDetector(int num_feet, double threshold, double period,
+                                 bool latch_landing_contacts)
+    : num_feet_(num_feet), threshold_(threshold), latch_landing_contacts_(latch_landing_contacts) {
   set_name("contact_detector");
   DeclareVectorInputPort("contact_forces", 3 * num_feet);
   DeclareVectorInputPort("posing_time", 1);
@@ -26,7 +27,8 @@ void ContactDetector::Update(const Context& context, DiscreteValues* next) const
   Eigen::VectorXd& x = (*next)[0];
   bool any = false;
   for (int i = 0; i < num_feet_; ++i) {
-    const bool touching = forces[3 * i + 2] >= threshold_;
+    const bool landed = latch_landing_contacts_ && x[0] == 1.0 && x[1 + i] == 1.0;
+    const bool touching = landed || forces[3 * i + 2] >= threshold_;
     x[1 + i] = touching ? 1.0 : 0.0;
     any = any || touching;
   }

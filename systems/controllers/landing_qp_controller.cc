@@ -19,7 +19,7 @@ namespace {
 constexpr int kTau = 0;
 constexpr int kGrf = 1;
 constexpr int kStatus = 2;  // [qp failures, contact mask of the last tick's forces (num_feet)]
-constexpr int kLatch = 3;   // [airborne seen, latched, x, y]: the touchdown position
+constexpr int kLatch = 3;   // [ticks airborne, latched, x, y]: the touchdown position
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("LandingQpController: " + what);
@@ -186,15 +186,23 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
   const Eigen::Vector3d velocity = rotation * state.segment<3>(nq);
   const Eigen::Vector3d omega_body = state.segment<3>(nq + 3);
 
-  // The horizontal setpoint: latched where the trunk is at touchdown (the first tick with a foot
-  // in contact after one with none), if asked to.
+  // The horizontal setpoint: latched where the trunk is at touchdown, if asked to.
   Eigen::Vector3d position_des(setpoint[0], setpoint[1], setpoint[3]);
   Eigen::VectorXd& latch = (*next)[kLatch];
   if (p.hold_touchdown_position) {
     const bool any_contact = (contact.array() > 0.5).any();
-    if (!any_contact) latch[0] = 1.0;
-    if (latch[1] < 0.5 && latch[0] > 0.5 && any_contact)
-      latch << 1.0, 1.0, position.x(), position.y();
+    // Airborne: no foot in contact for 10 ticks in a row (a flight is 100+ ms; a single tick
+    // without contact is also what the detector reports before its first update at t = 0).
+    constexpr double kFlightTicks = 10.0;
+    if (latch[1] < 0.5) {
+      if (!any_contact) {
+        latch[0] += 1.0;
+      } else if (latch[0] >= kFlightTicks) {
+        latch << latch[0], 1.0, position.x(), position.y();
+      } else {
+        latch[0] = 0.0;
+      }
+    }
     if (latch[1] > 0.5) position_des.head<2>() = latch.tail<2>();
   }
 

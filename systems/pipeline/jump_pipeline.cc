@@ -69,7 +69,8 @@ JumpPipeline AddJumpPipeline(DiagramBuilder* builder, const opt::JumpTask& task,
 
   // The contact detector and the landing controller.
   p.detector = builder->AddNamedSystem(
-      "detector", std::make_unique<ContactDetector>(num_feet, options.contact_threshold, 1e-3));
+      "detector", std::make_unique<ContactDetector>(num_feet, options.contact_threshold, 1e-3,
+                                                    /*latch_landing_contacts=*/true));
   builder->Connect(p.plant->GetOutputPort("contact_forces"),
                    p.detector->GetInputPort("contact_forces"));
   builder->Connect(p.interpolator->GetOutputPort("posing_time"),

@@ -29,7 +29,15 @@ struct JumpPipelineOptions {
   double joint_kp = 20.0;          // N·m/rad
   double joint_kd = 0.8;           // N·m·s/rad
   double contact_threshold = 8.0;  // N: the detector's normal-force threshold
-  LandingQpParameters landing;     // setpoint: the task's target; it holds the touchdown position
+  /// The landing QP. Its setpoint is the task's target and it holds the touchdown position; its
+  /// horizontal position gains are softer than the drop test's (60, 14): after the lateral jump
+  /// those stopped the robot 0.17 m from the target, with (20, 10) 0.06 m (measured).
+  LandingQpParameters landing = [] {
+    LandingQpParameters p;
+    p.kp_position.head<2>().setConstant(20.0);
+    p.kd_position.head<2>().setConstant(10.0);
+    return p;
+  }();
   MultibodyPlantConfig plant;
 };
 

@@ -113,6 +113,20 @@ JumpSimulationResult SimulateJump(const opt::JumpTask& task, const opt::SrbPlan&
   result.logs.contact_forces = log_forces->GetLog(diagram->GetSubsystemContext(*log_forces, root));
   result.logs.mode = log_mode->GetLog(diagram->GetSubsystemContext(*log_mode, root));
   result.logs.contact = log_contact->GetLog(diagram->GetSubsystemContext(*log_contact, root));
+  // The torque log holds what the plant applies: the command saturated at the effort limits as the
+  // plant saturates it (the command itself can exceed them at an impact).
+  if (options.pipeline.plant.effort_limits) {
+    const Eigen::VectorXd limit = p.plant->model().effort_limit.tail(p.plant->model().nv - 6);
+    VectorLog applied(result.logs.tau.size());
+    applied.Reserve(result.logs.tau.num_samples());
+    for (int i = 0; i < result.logs.tau.num_samples(); ++i) {
+      out.max_commanded_torque_nm =
+          std::max(out.max_commanded_torque_nm, result.logs.tau.value(i).cwiseAbs().maxCoeff());
+      applied.Append(result.logs.tau.time(i),
+                     result.logs.tau.value(i).cwiseMax(-limit).cwiseMin(limit));
+    }
+    result.logs.tau = std::move(applied);
+  }
   if (result.logs.tau.num_samples() > 0) {
     out.max_torque_nm = result.logs.tau.values().cwiseAbs().maxCoeff();
   }

@@ -47,8 +47,9 @@ struct JumpOutcome {
   bool body_contact = false;  ///< a knee or trunk corner touched the terrain at some step
   double simulated_time_s = 0.0;
   double wall_time_s = 0.0;
-  double realtime_factor = 0.0;  ///< simulated / wall time
-  double max_torque_nm = 0.0;    ///< of the torque sent to the plant
+  double realtime_factor = 0.0;          ///< simulated / wall time
+  double max_torque_nm = 0.0;            ///< of the torque the plant applies (saturated)
+  double max_commanded_torque_nm = 0.0;  ///< of the controllers' command, before saturation
 };
 
 struct JumpSimulationResult {

@@ -1,0 +1,123 @@
+// `caper run`, `caper optimize` and `caper simulate` end to end: the whole Fig. 2 pipeline on a
+// small forward hop (test/data/forward_hop.yaml: both optimizations, the 1 kHz/10 kHz closed loop
+// on the A1 plant, the run folder), the plan cache, and bad input. About a minute on 2 cores:
+// the one end-to-end jump of the default test run.
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "models/a1/a1_parameters.h"
+#include "optimization/plan_io/joint_plan_io.h"
+#include "test/support/cli_runner.h"
+
+namespace caper::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using caper::testing::CliResult;
+using caper::testing::RunCaper;
+
+// One test, because ctest runs each test in its own process and a solve is the expensive part:
+// the first run is checked from several sides, then reused by the cache and simulate checks.
+TEST(RunCommandTest, ForwardHopEndToEnd) {
+  const fs::path dir = caper::testing::FreshTempDir("run_command");
+  const fs::path task = dir / "forward_hop.yaml";  // a copy, so that changing it is safe
+  fs::copy_file(fs::path(CAPER_SOURCE_DIR) / "test/data/forward_hop.yaml", task);
+  const fs::path out = dir / "run";
+  const std::string run = "run " + task.string() + " --out " + out.string() + " --json";
+  const CliResult first = RunCaper(run);
+  ASSERT_EQ(first.code, 0) << first.err;
+  const nlohmann::json s = nlohmann::json::parse(first.out);
+
+  {
+    SCOPED_TRACE("the hop lands on its feet at the target");
+    EXPECT_EQ(s["task"], "forward_hop");
+    EXPECT_EQ(s["srb"]["status"], "ok");
+    EXPECT_EQ(s["full_body"]["status"], "ok");
+    EXPECT_FALSE(s["plans_from_cache"].get<bool>());
+    const nlohmann::json& sim = s["simulation"];
+    EXPECT_TRUE(sim["success"].get<bool>()) << sim["failure"];
+    EXPECT_FALSE(sim["body_contact"].get<bool>());
+    EXPECT_LE(sim["final_position_error_m"].get<double>(), 0.1);
+    EXPECT_LE(sim["final_yaw_error_deg"].get<double>(), 10.0);
+    EXPECT_GT(sim["touchdown_time_s"].get<double>(), 0.3);  // after the stance phase
+    EXPECT_GT(sim["realtime_factor"].get<double>(), 0.0);
+  }
+  {
+    SCOPED_TRACE("the optimized plan keeps (4) and the limits");
+    EXPECT_LE(s["full_body"]["max_dynamics_residual"].get<double>(), 1e-6);
+    EXPECT_LE(s["full_body"]["max_constraint_violation"].get<double>(), 1e-6);
+    const opt::JointPlan plan = opt::LoadJointPlan((out / "joint_plan.json").string());
+    const a1::A1Parameters a1;
+    EXPECT_LE(plan.joint_torques.cwiseAbs().maxCoeff(), a1.max_joint_torque + 1e-6);
+    EXPECT_LE(plan.v.bottomRows(12).cwiseAbs().maxCoeff(), a1.max_joint_speed + 1e-6);
+    EXPECT_NEAR(plan.dt, 0.01, 1e-12);
+    EXPECT_GT(plan.posing_time, 0.0);
+  }
+  {
+    SCOPED_TRACE("the run folder has the logs at 1 kHz");
+    for (const char* file :
+         {"summary.json", "task.yaml", "srb_plan.json", "joint_plan.json", "plans.json",
+          "state.csv", "reference.csv", "torque.csv", "contact_forces.csv", "mode.csv"}) {
+      EXPECT_TRUE(fs::exists(out / file)) << file;
+    }
+    std::ifstream state(out / "state.csv");
+    std::string header, row0, row1;
+    std::getline(state, header);
+    std::getline(state, row0);
+    std::getline(state, row1);
+    EXPECT_EQ(header.rfind("time,x,y,z,qx,qy,qz,qw,FR_hip,FR_thigh,FR_calf,", 0), 0u) << header;
+    EXPECT_NEAR(std::stod(row1) - std::stod(row0), 1e-3, 1e-9);
+    std::ifstream mode(out / "mode.csv");
+    std::getline(mode, header);
+    EXPECT_EQ(header, "time,mode,FR,FL,RR,RL");
+  }
+  {
+    SCOPED_TRACE("simulate re-runs the saved plans");
+    const CliResult r = RunCaper("simulate " + out.string() + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out)["simulation"]["success"].get<bool>());
+  }
+  {
+    SCOPED_TRACE("the cache is used until the task file changes");
+    const CliResult again = RunCaper(run);
+    ASSERT_EQ(again.code, 0) << again.err;
+    const nlohmann::json a = nlohmann::json::parse(again.out);
+    EXPECT_TRUE(a["plans_from_cache"].get<bool>());
+    EXPECT_EQ(a["full_body"]["iterations"], s["full_body"]["iterations"]);
+    std::ofstream(task, std::ios::app) << "# changed\n";
+    const CliResult changed =
+        RunCaper("optimize " + task.string() + " --out " + out.string() + " --json");
+    ASSERT_EQ(changed.code, 0) << changed.err;
+    EXPECT_FALSE(nlohmann::json::parse(changed.out)["plans_from_cache"].get<bool>());
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RunCommandErrorsTest, BadInputExitsTwoWithOneLine) {
+  CliResult r = RunCaper("run no_such_task --out /tmp/caper_never");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no_such_task"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+
+  r = RunCaper("simulate /nonexistent/caper_run");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "caper simulate: /nonexistent/caper_run: no such run folder\n");
+
+  const fs::path dir = caper::testing::FreshTempDir("run_command_bad");
+  fs::copy_file(fs::path(CAPER_SOURCE_DIR) / "test/data/forward_hop.yaml", dir / "task.yaml");
+  std::ofstream(dir / "srb_plan.json") << "{";
+  r = RunCaper("simulate " + dir.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find((dir / "srb_plan.json").string() + ": not JSON"), std::string::npos)
+      << r.err;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace caper::cli
