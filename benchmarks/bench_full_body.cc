@@ -4,10 +4,11 @@
 // Markdown table (RESULTS.md, "Full-body TO"). A plain timing program: each solve runs once.
 //
 //   bench_full_body [--dt SECONDS] [--cap SECONDS] [--max-iterations N] [--ipopt NAME=VALUE]
-//                   [--verbose] [TASK...]
+//                   [--ipopt-int NAME=VALUE] [--ipopt-str NAME=VALUE] [--verbose] [TASK...]
 
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,14 @@ int main(int argc, char** argv) {
       const std::string option = argv[++i];
       const size_t eq = option.find('=');
       options.solver.double_options[option.substr(0, eq)] = std::atof(option.c_str() + eq + 1);
+    } else if (arg == "--ipopt-int" && i + 1 < argc) {
+      const std::string option = argv[++i];
+      const size_t eq = option.find('=');
+      options.solver.int_options[option.substr(0, eq)] = std::atoi(option.c_str() + eq + 1);
+    } else if (arg == "--ipopt-str" && i + 1 < argc) {
+      const std::string option = argv[++i];
+      const size_t eq = option.find('=');
+      options.solver.string_options[option.substr(0, eq)] = option.substr(eq + 1);
     } else if (arg == "--verbose") {
       options.solver.print_level = 5;
     } else {
@@ -41,28 +50,33 @@ int main(int argc, char** argv) {
   if (tasks.empty()) tasks = caper::opt::BuiltinTaskNames();
   std::printf(
       "| task | SRB | knots | status | iterations | solve (s) | Jacobians (s) | values (s) | "
-      "rest (s) | ms / it. | max |τ| (N·m) | max |q̇| (rad/s) | max dyn. residual |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "rest (s) | ms / it. | CPU (s) | max |τ| (N·m) | max |q̇| (rad/s) | max dyn. residual |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const caper::a1::A1Parameters a1;
   for (const std::string& name : tasks) {
     const caper::opt::JumpTask task = caper::opt::LoadTask(name);
     const caper::opt::SrbPlan srb = caper::opt::SolveSrbTiming(task);
     if (!srb.ok()) {
-      std::printf("| %s | %s | | | | | | | | | | | |\n", name.c_str(),
+      std::printf("| %s | %s | | | | | | | | | | | | |\n", name.c_str(),
                   srb.report.backend_status.c_str());
       std::fflush(stdout);
       continue;
     }
+    // Process CPU time next to the wall time: on the shared machine the wall time depends on the
+    // load of others' builds.
+    const std::clock_t cpu_start = std::clock();
     const caper::opt::FullBodyResult r = caper::opt::SolveFullBody(
         task, caper::opt::FullBodyReference::FromSrbPlan(srb, a1.foot_radius), options);
+    const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     const double wall = r.solver.wall_time_s;
     const double rest = wall - r.evaluation.derivative_s - r.evaluation.value_s;
     const auto& plan = r.plan;
     std::printf(
-        "| %s | ok | %d | %s | %d | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f | %.1f | %.1e |\n",
+        "| %s | ok | %d | %s | %d | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f | %.1f | %.1f | %.1e "
+        "|\n",
         name.c_str(), r.num_knots, r.ok() ? "ok" : r.solver.backend_status.c_str(),
         r.solver.iterations, wall, r.evaluation.derivative_s, r.evaluation.value_s, rest,
-        r.solver.iterations > 0 ? 1e3 * wall / r.solver.iterations : 0.0,
+        r.solver.iterations > 0 ? 1e3 * wall / r.solver.iterations : 0.0, cpu,
         plan.joint_torques.cwiseAbs().maxCoeff(),
         plan.v.bottomRows(plan.num_joints()).cwiseAbs().maxCoeff(), r.max_dynamics_residual);
     std::fflush(stdout);

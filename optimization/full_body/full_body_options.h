@@ -18,6 +18,14 @@ struct FullBodyOptions {
     // No bound relaxation: Ipopt's default (1e-8 relative) lets joint speeds sit just past their
     // limits, and projecting them back at the end broke (4) by 1e-6 N·m (measured).
     s.double_options["bound_relax_factor"] = 0.0;
+    // Measured on lateral_jump (51 knots, CPU s; RESULTS.md): MUMPS's automatic ordering picks
+    // AMF here, AMD (0) makes the factorizations cheaper (15.9 -> 12.8 s, 162 -> 171 iterations),
+    // and the probing mu oracle spends fewer solves per iteration than the quality function that
+    // limited-memory runs default to (12.8 -> 11.1-11.7 s, 159 iterations). Tried and not kept:
+    // L-BFGS history 3 (232 it.) or 12 (restoration failed), SR1 (604 it.), no NLP scaling
+    // (196 it.), single-threaded OpenBLAS (no change).
+    s.int_options["mumps_pivot_order"] = 0;
+    s.string_options["mu_oracle"] = "probing";
     return s;
   }();
   bool voltage_envelope = false;        // the actuator's voltage band (a1::ActuatorModel)
