@@ -50,14 +50,15 @@ int main(int argc, char** argv) {
   if (tasks.empty()) tasks = caper::opt::BuiltinTaskNames();
   std::printf(
       "| task | SRB | knots | status | iterations | solve (s) | Jacobians (s) | values (s) | "
-      "rest (s) | ms / it. | CPU (s) | max |τ| (N·m) | max |q̇| (rad/s) | max dyn. residual |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "rest (s) | ms / it. | CPU (s) | objective | max violation | max |τ| (N·m) | "
+      "max |q̇| (rad/s) | max dyn. residual |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const caper::a1::A1Parameters a1;
   for (const std::string& name : tasks) {
     const caper::opt::JumpTask task = caper::opt::LoadTask(name);
     const caper::opt::SrbPlan srb = caper::opt::SolveSrbTiming(task);
     if (!srb.ok()) {
-      std::printf("| %s | %s | | | | | | | | | | | | |\n", name.c_str(),
+      std::printf("| %s | %s | | | | | | | | | | | | | | |\n", name.c_str(),
                   srb.report.backend_status.c_str());
       std::fflush(stdout);
       continue;
@@ -72,12 +73,12 @@ int main(int argc, char** argv) {
     const double rest = wall - r.evaluation.derivative_s - r.evaluation.value_s;
     const auto& plan = r.plan;
     std::printf(
-        "| %s | ok | %d | %s | %d | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f | %.1f | %.1f | %.1e "
-        "|\n",
+        "| %s | ok | %d | %s | %d | %.1f | %.1f | %.1f | %.1f | %.0f | %.1f | %.7g | %.1e | %.1f | "
+        "%.1f | %.1e |\n",
         name.c_str(), r.num_knots, r.ok() ? "ok" : r.solver.backend_status.c_str(),
         r.solver.iterations, wall, r.evaluation.derivative_s, r.evaluation.value_s, rest,
-        r.solver.iterations > 0 ? 1e3 * wall / r.solver.iterations : 0.0, cpu,
-        plan.joint_torques.cwiseAbs().maxCoeff(),
+        r.solver.iterations > 0 ? 1e3 * wall / r.solver.iterations : 0.0, cpu, r.solver.objective,
+        r.solver.max_constraint_violation, plan.joint_torques.cwiseAbs().maxCoeff(),
         plan.v.bottomRows(plan.num_joints()).cwiseAbs().maxCoeff(), r.max_dynamics_residual);
     std::fflush(stdout);
   }

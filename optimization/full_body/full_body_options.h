@@ -26,6 +26,15 @@ struct FullBodyOptions {
     // (196 it.), single-threaded OpenBLAS (no change).
     s.int_options["mumps_pivot_order"] = 0;
     s.string_options["mu_oracle"] = "probing";
+    // L-BFGS polishes the dual infeasibility for the last ~70 of 159 iterations with the
+    // objective fixed to 7 digits: stop once it changes by < 1e-7 (relative) over 5 iterations
+    // with the constraints still within 5e-7 (lateral_jump: 159 -> 113 it., 11.1 -> 7.8 s CPU,
+    // objective 9.052982 both, violation 9e-8).
+    s.double_options["acceptable_tol"] = 1e-2;
+    s.double_options["acceptable_constr_viol_tol"] = 0.5 * s.constraint_tolerance;
+    s.double_options["acceptable_compl_inf_tol"] = 1e-6;
+    s.double_options["acceptable_obj_change_tol"] = 1e-7;
+    s.int_options["acceptable_iter"] = 5;
     return s;
   }();
   bool voltage_envelope = false;        // the actuator's voltage band (a1::ActuatorModel)
