@@ -1,2 +1,3 @@
 add_subdirectory(mass_spring_damper)
 add_subdirectory(cli)
+add_subdirectory(custom_jump_diagram)

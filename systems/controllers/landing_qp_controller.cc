@@ -191,9 +191,10 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
   Eigen::VectorXd& latch = (*next)[kLatch];
   if (p.hold_touchdown_position) {
     const bool any_contact = (contact.array() > 0.5).any();
-    // Airborne: no foot in contact for 10 ticks in a row (a flight is 100+ ms; a single tick
-    // without contact is also what the detector reports before its first update at t = 0).
-    constexpr double kFlightTicks = 10.0;
+    // Airborne: no foot in contact for 40 ticks in a row. A flight lasts 150+ ms; a robot set
+    // down with its feet exactly on the surface is also without contact until the compliant
+    // contact has sunk it (10-20 ms), and a shorter count latched the start position there.
+    constexpr double kFlightTicks = 40.0;
     if (latch[1] < 0.5) {
       if (!any_contact) {
         latch[0] += 1.0;

@@ -48,7 +48,7 @@ struct LandingQpParameters {
   /// Add the legs' own gravity torques G_leg(q) to the stance torques (see the class comment).
   bool leg_gravity_compensation = true;
   /// Hold the trunk where it touched down (x, y latched at the first tick with a foot in contact
-  /// after at least 10 ticks with none) instead of pulling it to the setpoint's (x, y): a landing
+  /// after at least 40 ticks with none) instead of pulling it to the setpoint's (x, y): a landing
   /// controller stops the robot; dragging a jump that fell short to its target tips it over.
   bool hold_touchdown_position = false;
   int qp_max_iterations = 100;

@@ -30,11 +30,12 @@ struct JumpPipelineOptions {
   double joint_kd = 0.8;           // N·m·s/rad
   double contact_threshold = 8.0;  // N: the detector's normal-force threshold
   /// The landing QP. Its setpoint is the task's target and it holds the touchdown position; its
-  /// horizontal position gains are softer than the drop test's (60, 14): after the lateral jump
-  /// those stopped the robot 0.17 m from the target, with (20, 10) 0.06 m (measured).
+  /// horizontal position gains are softer than the drop test's (60, 14): with those the lateral
+  /// jump stopped 0.17 m from the target and the forward jump fell; with (10, 10) the forward hop,
+  /// the lateral jump and the forward jump stop 0.02, 0.04 and 0.05 m from it (measured).
   LandingQpParameters landing = [] {
     LandingQpParameters p;
-    p.kp_position.head<2>().setConstant(20.0);
+    p.kp_position.head<2>().setConstant(10.0);
     p.kd_position.head<2>().setConstant(10.0);
     return p;
   }();
