@@ -14,7 +14,8 @@ SrbPlan SolveSrbTiming(const JumpTask& task, const SrbTimingOptions& options) {
   Program& program = transcription.program();
   SolverOptions solver = options.solver;
   solver.hessian = options.hessian;
-  const SolverResult result = IpoptSolver().Solve(program, solver);
+  const SolverResult result = options.backend ? options.backend->Solve(program, solver)
+                                              : IpoptSolver().Solve(program, solver);
 
   SrbPlan plan;
   plan.task_name = task.name;

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "models/srb/srb_model.h"
 #include "optimization/jump_task/jump_task.h"
+#include "optimization/nlp/solver.h"
 #include "optimization/nlp/solver_options.h"
 
 namespace caper::opt {
@@ -20,6 +22,9 @@ enum class SrbRotationUpdate {
 struct SrbTimingOptions {
   /// Ipopt settings; DefaultSrbSolverOptions() unless replaced.
   SolverOptions solver;
+  /// The NLP back end; null: IpoptSolver. Another back end (NloptSolver) needs `solver` without
+  /// Ipopt's pass-through option names (DefaultSrbSolverOptions has some), or it throws.
+  std::shared_ptr<Solver> backend;
   /// kExact: Hessians of every block (nested AutoDiff, hand-written for the wrench sums);
   /// kLimitedMemory: Ipopt's L-BFGS.
   HessianMode hessian = HessianMode::kExact;
