@@ -31,7 +31,8 @@ target_compile_definitions(report_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>"
 target_link_libraries(report_tests PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # The caper CLI's run, optimize and simulate commands, end to end (one small jump).
-caper_add_tests(examples_tests DIRS examples/cli DEPS caper_optimization caper_models)
+caper_add_tests(examples_tests DIRS examples/cli examples/ablation
+                DEPS caper_optimization caper_models caper_ablation)
 add_dependencies(examples_tests caper)
 target_compile_definitions(examples_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
 target_link_libraries(examples_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "examples/cli/ablate_command.h"
 #include "examples/cli/model_command.h"
 #include "examples/cli/plan_command.h"
 #include "examples/cli/report_command.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   caper::cli::AddRunCommand(app);
   caper::cli::AddSimulateCommand(app);
   caper::cli::AddReportCommand(app);
+  caper::cli::AddAblateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Error& e) {

@@ -1,0 +1,487 @@
+#include "examples/ablation/ablation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <nlopt.hpp>
+
+#include "examples/ablation/manual_timing_planner.h"
+#include "examples/ablation/posture_pd_controller.h"
+#include "framework/core/diagram_builder.h"
+#include "framework/math/so3.h"
+#include "models/a1/a1_parameters.h"
+#include "models/multibody/urdf_parser.h"
+#include "optimization/jump_task/task_terrain.h"
+#include "optimization/nlp/nlopt_solver.h"
+#include "optimization/srb_timing/solve_srb_timing.h"
+#include "systems/planners/full_body_planner.h"
+#include "systems/plant/a1_plant.h"
+#include "systems/plant/plant_integrator.h"
+
+namespace caper::ablation {
+namespace {
+
+using nlohmann::ordered_json;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+std::string Fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+std::string Durations(const std::vector<double>& durations) {
+  std::string s;
+  for (const double d : durations) s += (s.empty() ? "" : " / ") + Fixed(d * 1e3, 0);
+  return s + " ms";
+}
+
+std::string Verdict(const JumpOutcome& o) { return o.success ? "success" : "FAIL: " + o.failure; }
+
+ordered_json OutcomeJson(const JumpOutcome& o) {
+  ordered_json j;
+  j["success"] = o.success;
+  j["failure"] = o.failure;
+  j["touchdown_time_s"] = o.touchdown_time_s;
+  j["final_position_error_m"] = o.final_position_error_m;
+  j["final_yaw_error_deg"] = o.final_yaw_error_deg;
+  j["final_tilt_deg"] = o.final_tilt_deg;
+  j["max_tilt_after_landing_deg"] = o.max_tilt_after_landing_deg;
+  j["body_contact"] = o.body_contact;
+  j["max_torque_nm"] = o.max_torque_nm;
+  j["realtime_factor"] = o.realtime_factor;
+  return j;
+}
+
+AblationTable NewTable(const std::string& ablation, const opt::JumpTask& task,
+                       std::vector<std::string> columns) {
+  AblationTable t;
+  t.ablation = ablation;
+  t.task = task.name;
+  t.columns = std::move(columns);
+  t.json["ablation"] = ablation;
+  t.json["task"] = task.name;
+  t.json["rows"] = ordered_json::array();
+  return t;
+}
+
+double TiltDeg(const Eigen::Ref<const Eigen::VectorXd>& state) {
+  const Eigen::Matrix3d r = math::QuaternionToRotation(state.segment<4>(3));
+  return std::acos(std::clamp(r(2, 2), -1.0, 1.0)) * kDeg;
+}
+
+}  // namespace
+
+std::string ToMarkdown(const AblationTable& table) {
+  std::ostringstream out;
+  out << "### " << table.ablation << ": " << table.task << "\n\n|";
+  for (const std::string& c : table.columns) out << " " << c << " |";
+  out << "\n|";
+  for (size_t i = 0; i < table.columns.size(); ++i) out << "---|";
+  out << "\n";
+  for (const auto& row : table.rows) {
+    out << "|";
+    for (const std::string& cell : row) out << " " << cell << " |";
+    out << "\n";
+  }
+  if (!table.notes.empty()) out << "\n" << table.notes << "\n";
+  return out.str();
+}
+
+TorqueSaturation PlanTorqueSaturation(const opt::JointPlan& plan, const std::vector<int>& joints,
+                                      double limit_nm, double fraction) {
+  TorqueSaturation s;
+  for (int k = 0; k < plan.num_knots(); ++k) {
+    bool saturated = false;
+    for (const int j : joints) {
+      if (j < 0 || j >= plan.num_joints()) {
+        throw std::invalid_argument("PlanTorqueSaturation: joint index " + std::to_string(j) +
+                                    " is not one of the plan's " +
+                                    std::to_string(plan.num_joints()) + " joints");
+      }
+      const double tau = std::abs(plan.joint_torques(j, k));
+      s.peak_nm = std::max(s.peak_nm, tau);
+      if (tau >= fraction * limit_nm) saturated = true;
+    }
+    if (saturated && k + 1 < plan.num_knots()) s.saturated_s += plan.dt;
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// timing
+
+std::vector<TimingVariant> PaperTimingVariants(const opt::JumpTask& task,
+                                               const std::vector<double>& optimal) {
+  int flight = -1;
+  for (size_t i = 0; i < task.phases.size(); ++i) {
+    if (task.phases[i].stance_feet.empty()) flight = static_cast<int>(i);
+  }
+  if (flight < 0 || optimal.size() != task.phases.size()) {
+    throw std::invalid_argument("PaperTimingVariants: task '" + task.name +
+                                "' needs a flight phase and one optimal duration per phase");
+  }
+  std::vector<double> long_flight = optimal, short_flight = optimal;
+  long_flight[flight] = 0.55;
+  short_flight[flight] = std::min(0.1, 0.4 * optimal[flight]);
+  return {
+      {"optimal", {}},
+      {"manual, 550 ms flight (paper)", long_flight},
+      {"manual, " + Fixed(short_flight[flight] * 1e3, 0) + " ms flight (too short)", short_flight}};
+}
+
+std::vector<TimingRow> TimingAblation(const opt::JumpTask& task,
+                                      const std::vector<TimingVariant>& variants,
+                                      const AblationOptions& options) {
+  const JumpPipelineOptions& pipeline_options = options.simulation.pipeline;
+  std::vector<TimingRow> rows;
+  for (const TimingVariant& variant : variants) {
+    TimingRow row;
+    row.label = variant.label;
+    DiagramBuilder builder("timing_ablation");
+    JumpPipelineBlocks blocks;
+    if (!variant.durations.empty()) {
+      // THE SWAP: the SRB planner becomes one that emits the hand-chosen timings.
+      blocks.srb_planner =
+          std::make_unique<ManualTimingPlanner>(task, variant.durations, pipeline_options.srb);
+    }
+    const JumpPipeline p = AddJumpPipeline(&builder, task, std::move(blocks), pipeline_options);
+    const std::unique_ptr<Diagram> diagram = builder.Build();
+    const std::unique_ptr<Context> context = diagram->CreateDefaultContext();
+
+    opt::SrbPlan srb;
+    try {
+      srb = p.srb_planner->GetOutputPort("srb_plan")
+                .Eval<opt::SrbPlan>(diagram->GetSubsystemContext(*p.srb_planner, *context));
+      row.srb_status = "ok";
+      row.durations = srb.durations;
+    } catch (const std::runtime_error& e) {
+      row.srb_status = std::string("failed: ") + e.what();
+      row.durations = variant.durations;
+      row.full_body_status = "not run (SRB failed)";
+      rows.push_back(std::move(row));
+      continue;
+    }
+    // The full-body stage as a function on the same model (the FullBodyPlanner block would throw
+    // on a failed solve; here the failure is the result).
+    const opt::FullBodyResult full_body =
+        PlanFullBody(p.plant->model(), task, srb, pipeline_options.full_body);
+    row.full_body_status = full_body.ok() ? "ok" : full_body.solver.backend_status;
+    row.full_body_solve_s = full_body.solver.wall_time_s;
+    row.planned = full_body.ok();
+    if (full_body.plan.num_knots() > 1) {
+      row.rear = PlanTorqueSaturation(full_body.plan, options.rear_joints, options.torque_limit_nm,
+                                      options.saturation_fraction);
+    }
+    if (row.planned) {
+      row.outcome = SimulateJump(task, srb, full_body.plan, options.simulation).outcome;
+      row.simulated = true;
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow>& rows) {
+  AblationTable t =
+      NewTable("timing", task,
+               {"timings", "T_i", "SRB", "full body", "solve (s)", "peak rear τ (N·m)",
+                "rear τ at limit (ms)", "closed loop", "COM error (m)"});
+  for (const TimingRow& r : rows) {
+    t.rows.push_back({r.label, Durations(r.durations), r.srb_status == "ok" ? "ok" : r.srb_status,
+                      r.full_body_status, Fixed(r.full_body_solve_s, 1), Fixed(r.rear.peak_nm, 1),
+                      Fixed(r.rear.saturated_s * 1e3, 0),
+                      r.simulated ? Verdict(r.outcome) : "not run (no plan)",
+                      r.simulated ? Fixed(r.outcome.final_position_error_m, 3) : "-"});
+    ordered_json j;
+    j["label"] = r.label;
+    j["durations_s"] = r.durations;
+    j["srb_status"] = r.srb_status;
+    j["full_body_status"] = r.full_body_status;
+    j["planned"] = r.planned;
+    j["full_body_solve_time_s"] = r.full_body_solve_s;
+    j["peak_rear_torque_nm"] = r.rear.peak_nm;
+    j["rear_torque_saturated_s"] = r.rear.saturated_s;
+    j["closed_loop"] = r.simulated ? OutcomeJson(r.outcome) : ordered_json();
+    t.json["rows"].push_back(j);
+  }
+  t.notes =
+      "Rear τ at limit: plan time with some rear-leg joint at |τ| ≥ 0.99 · 33.5 N·m (10 ms "
+      "knots; for a failed solve, of its last iterate). Manual rows: the SRB problem solved with "
+      "each T_i fixed (ManualTimingPlanner in place of SrbPlanner).";
+  t.json["notes"] = t.notes;
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------
+// landing
+
+LandingRow LandingMetrics(const JumpSimulationResult& result, const AblationOptions& options) {
+  LandingRow row;
+  row.outcome = result.outcome;
+  const double touchdown = result.outcome.touchdown_time_s;
+  if (touchdown < 0.0) return row;
+  const JumpLogs& logs = result.logs;
+  const int num_feet = logs.contact_forces.size() / 3;
+  const int nq = 7 + (logs.state.size() - 13) / 2;  // floating base: nq = nv + 1
+  double settle_from = -1.0;
+  for (int i = 0; i < logs.state.num_samples(); ++i) {
+    const double t = logs.state.time(i);
+    if (t < touchdown) continue;
+    const auto x = logs.state.value(i);
+    const double tilt = TiltDeg(x);
+    row.max_tilt_deg = std::max(row.max_tilt_deg, tilt);
+    const double speed = x.segment<3>(nq).norm();  // base linear velocity (base frame)
+    const bool settled = tilt <= options.settle_tilt_deg && speed <= options.settle_speed_m_s;
+    if (!settled)
+      settle_from = -1.0;
+    else if (settle_from < 0.0)
+      settle_from = t;
+    if (i < logs.contact_forces.num_samples()) {
+      const auto f = logs.contact_forces.value(i);
+      double total = 0.0;
+      for (int k = 0; k < num_feet; ++k) {
+        total += f[3 * k + 2];
+        row.peak_foot_force_n = std::max(row.peak_foot_force_n, f[3 * k + 2]);
+      }
+      row.peak_normal_force_n = std::max(row.peak_normal_force_n, total);
+    }
+  }
+  row.settle_time_s = settle_from < 0.0 ? -1.0 : settle_from - touchdown;
+  return row;
+}
+
+std::vector<LandingRow> LandingAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
+                                        const opt::JointPlan& joint_plan,
+                                        const AblationOptions& options, double kp, double kd) {
+  std::vector<LandingRow> rows;
+  {
+    LandingRow row =
+        LandingMetrics(SimulateJump(task, srb, joint_plan, options.simulation), options);
+    row.controller = "landing QP (standard)";
+    rows.push_back(row);
+  }
+  {
+    JumpPipelineBlocks blocks;
+    // THE SWAP: the landing QP becomes a joint PD holding the landing posture.
+    blocks.landing_controller = std::make_unique<PosturePdController>(
+        JointStateLayout::FloatingBase(joint_plan.num_joints()), joint_plan.num_feet(), kp, kd);
+    LandingRow row = LandingMetrics(
+        SimulateJump(task, srb, joint_plan, options.simulation, std::move(blocks)), options);
+    row.controller =
+        "joint PD on the final posture (kp " + Fixed(kp, 0) + ", kd " + Fixed(kd, 1) + ")";
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+AblationTable LandingTable(const opt::JumpTask& task, const std::vector<LandingRow>& rows) {
+  AblationTable t =
+      NewTable("landing", task,
+               {"landing controller", "touchdown (s)", "peak Σf_z (N)", "peak foot f_z (N)",
+                "max tilt (deg)", "settle (s)", "result", "COM error (m)"});
+  for (const LandingRow& r : rows) {
+    t.rows.push_back({r.controller, Fixed(r.outcome.touchdown_time_s, 3),
+                      Fixed(r.peak_normal_force_n, 0), Fixed(r.peak_foot_force_n, 0),
+                      Fixed(r.max_tilt_deg, 1),
+                      r.settle_time_s < 0.0 ? "not within 1 s" : Fixed(r.settle_time_s, 3),
+                      Verdict(r.outcome), Fixed(r.outcome.final_position_error_m, 3)});
+    ordered_json j;
+    j["controller"] = r.controller;
+    j["peak_normal_force_n"] = r.peak_normal_force_n;
+    j["peak_foot_force_n"] = r.peak_foot_force_n;
+    j["max_tilt_deg"] = r.max_tilt_deg;
+    j["settle_time_s"] = r.settle_time_s;
+    j["closed_loop"] = OutcomeJson(r.outcome);
+    t.json["rows"].push_back(j);
+  }
+  t.notes =
+      "After touchdown (the detector's switch): peak forces from the plant's contact forces, "
+      "tilt of the trunk's z axis; settle: first time from which tilt ≤ 2° and trunk speed ≤ "
+      "1 cm/s hold to the end of the log (touchdown + 1 s).";
+  t.json["notes"] = t.notes;
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------
+// integrator
+
+std::vector<IntegratorRow> IntegratorAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
+                                              const opt::JointPlan& joint_plan,
+                                              const AblationOptions& options) {
+  std::vector<IntegratorRow> rows;
+  for (const PlantIntegrator kind :
+       {PlantIntegrator::kRk4, PlantIntegrator::kArkodeExplicit,
+        PlantIntegrator::kArkodeExplicitMaxStep, PlantIntegrator::kCvodeBdf}) {
+    JumpSimulationOptions simulation = options.simulation;
+    simulation.integrator = kind;  // THE SWAP: the plant's integrator.
+    rows.push_back(
+        {PlantIntegratorName(kind), SimulateJump(task, srb, joint_plan, simulation).outcome});
+  }
+  return rows;
+}
+
+AblationTable IntegratorTable(const opt::JumpTask& task, const std::vector<IntegratorRow>& rows) {
+  AblationTable t = NewTable("integrator", task,
+                             {"integrator", "result", "touchdown (s)", "COM error (m)",
+                              "yaw error (deg)", "tilt (deg)", "real-time factor"});
+  for (const IntegratorRow& r : rows) {
+    const JumpOutcome& o = r.outcome;
+    t.rows.push_back({r.integrator, Verdict(o), Fixed(o.touchdown_time_s, 3),
+                      Fixed(o.final_position_error_m, 4), Fixed(o.final_yaw_error_deg, 2),
+                      Fixed(o.final_tilt_deg, 2), Fixed(o.realtime_factor, 2)});
+    ordered_json j;
+    j["integrator"] = r.integrator;
+    j["closed_loop"] = OutcomeJson(o);
+    t.json["rows"].push_back(j);
+  }
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------
+// solver
+
+std::vector<SolverRow> SolverAblation(const opt::JumpTask& task, double knot_scale,
+                                      int nlopt_max_evaluations) {
+  std::vector<SolverRow> rows;
+  opt::SrbTimingOptions options;
+  options.knot_scale = knot_scale;
+  {
+    const opt::SrbPlan plan = opt::SolveSrbTiming(task, options);
+    rows.push_back({"Ipopt (MUMPS, exact Hessian)", plan.report, plan.durations});
+  }
+  {
+    opt::SrbTimingOptions nlopt = options;
+    nlopt.backend = std::make_shared<opt::NloptSolver>(nlopt::LD_SLSQP);  // THE SWAP
+    nlopt.solver = opt::SolverOptions{};  // Ipopt's pass-through names do not apply
+    nlopt.solver.tolerance = 1e-6;
+    nlopt.solver.constraint_tolerance = 1e-6;
+    nlopt.solver.max_iterations = nlopt_max_evaluations;
+    nlopt.hessian = opt::HessianMode::kAuto;  // SLSQP builds its own quasi-Newton Hessian
+    const opt::SrbPlan plan = opt::SolveSrbTiming(task, nlopt);
+    rows.push_back({"NLopt SLSQP", plan.report, plan.durations});
+  }
+  return rows;
+}
+
+AblationTable SolverTable(const opt::JumpTask& task, double knot_scale,
+                          const std::vector<SolverRow>& rows) {
+  AblationTable t = NewTable(
+      "solver", task,
+      {"back end", "status", "iterations", "time (s)", "objective", "max violation", "T_i"});
+  for (const SolverRow& r : rows) {
+    const opt::SrbSolveReport& s = r.report;
+    t.rows.push_back({r.backend, s.success ? "ok" : s.backend_status, std::to_string(s.iterations),
+                      Fixed(s.solve_time_s, 2), Fixed(s.objective, 4),
+                      Fixed(s.max_constraint_violation * 1e6, 3) + "e-6", Durations(r.durations)});
+    ordered_json j;
+    j["backend"] = r.backend;
+    j["success"] = s.success;
+    j["status"] = s.backend_status;
+    j["iterations"] = s.iterations;
+    j["solve_time_s"] = s.solve_time_s;
+    j["objective"] = s.objective;
+    j["max_constraint_violation"] = s.max_constraint_violation;
+    j["num_variables"] = s.num_variables;
+    j["num_constraints"] = s.num_constraints;
+    j["durations_s"] = r.durations;
+    t.json["rows"].push_back(j);
+  }
+  t.notes = "SRB timing problem (2) at knot scale " + Fixed(knot_scale, 2) + " (" +
+            (rows.empty() ? std::string("?")
+                          : std::to_string(rows[0].report.num_variables) + " variables, " +
+                                std::to_string(rows[0].report.num_constraints) + " constraints") +
+            "); NLopt counts objective evaluations as iterations.";
+  t.json["knot_scale"] = knot_scale;
+  t.json["notes"] = t.notes;
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------
+// plant
+
+std::unique_ptr<MultibodyPlant> MakeHeavierA1Plant(const opt::JumpTask& task, double mass_factor,
+                                                   MultibodyPlantConfig config) {
+  multibody::Model model = multibody::ModelFromUrdfFile(a1::A1UrdfPath());
+  const auto it = std::find(model.body_name.begin(), model.body_name.end(), "trunk");
+  if (it == model.body_name.end()) {
+    throw std::invalid_argument("MakeHeavierA1Plant: the model has no body 'trunk'");
+  }
+  multibody::SpatialInertia& trunk = model.inertia[it - model.body_name.begin()];
+  const double added = (mass_factor - 1.0) * model.TotalMass();
+  const double scale = (trunk.mass() + added) / trunk.mass();
+  if (!(scale > 0.0)) {
+    throw std::invalid_argument("MakeHeavierA1Plant: mass factor " + Fixed(mass_factor, 3) +
+                                " would leave the trunk without mass");
+  }
+  // Mass, first moment and rotational inertia scale together: the same COM, a denser trunk.
+  trunk = multibody::SpatialInertia(trunk.mass() * scale, trunk.first_moment() * scale,
+                                    trunk.rotational() * scale);
+  return std::make_unique<MultibodyPlant>(std::move(model), opt::TaskTerrain(task),
+                                          std::move(config));
+}
+
+std::vector<PlantRow> PlantAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
+                                    const opt::JointPlan& joint_plan,
+                                    const AblationOptions& options) {
+  const MultibodyPlantConfig& nominal = options.simulation.pipeline.plant;
+  const auto run = [&](std::string label, std::unique_ptr<MultibodyPlant> plant) {
+    JumpPipelineBlocks blocks;
+    blocks.plant = std::move(plant);  // THE SWAP: the plant block.
+    return PlantRow{
+        std::move(label),
+        SimulateJump(task, srb, joint_plan, options.simulation, std::move(blocks)).outcome};
+  };
+  std::vector<PlantRow> rows;
+  rows.push_back(run("nominal (friction " + Fixed(nominal.contact.friction_coefficient, 2) + ")",
+                     MakeA1Plant(opt::TaskTerrain(task), nominal)));
+  rows.push_back(run("mass +10 % (in the trunk)", MakeHeavierA1Plant(task, 1.1, nominal)));
+  for (const double mu : {0.4, 1.0}) {
+    MultibodyPlantConfig config = nominal;
+    config.contact.friction_coefficient = mu;
+    rows.push_back(run("friction " + Fixed(mu, 1), MakeA1Plant(opt::TaskTerrain(task), config)));
+  }
+  return rows;
+}
+
+AblationTable PlantTable(const opt::JumpTask& task, const std::vector<PlantRow>& rows) {
+  AblationTable t =
+      NewTable("plant", task,
+               {"plant", "result", "touchdown (s)", "COM error (m)", "yaw error (deg)",
+                "max tilt after landing (deg)", "peak applied τ (N·m)"});
+  for (const PlantRow& r : rows) {
+    const JumpOutcome& o = r.outcome;
+    t.rows.push_back({r.plant, Verdict(o), Fixed(o.touchdown_time_s, 3),
+                      Fixed(o.final_position_error_m, 3), Fixed(o.final_yaw_error_deg, 1),
+                      Fixed(o.max_tilt_after_landing_deg, 1), Fixed(o.max_torque_nm, 1)});
+    ordered_json j;
+    j["plant"] = r.plant;
+    j["closed_loop"] = OutcomeJson(o);
+    t.json["rows"].push_back(j);
+  }
+  t.notes =
+      "The plans are the nominal model's; only the plant block changes. Mass +10 %: the trunk's "
+      "spatial inertia scaled so the robot's total mass is 1.1 × the URDF's (a payload at the "
+      "trunk's COM); the controllers keep the nominal model.";
+  t.json["notes"] = t.notes;
+  return t;
+}
+
+AblationTable ModelTableNotImplemented(const opt::JumpTask& task) {
+  AblationTable t = NewTable("model", task, {"planner", "status"});
+  t.rows.push_back({"SRB + full-body kinematics (paper ref. [9])", "not implemented"});
+  t.rows.push_back({"full-body TO (standard)", "see `caper run`"});
+  t.json["rows"].push_back({{"planner", "srb_kinematics"}, {"status", "not implemented"}});
+  t.notes = "The baseline planner of the paper's Fig. 3 is not implemented yet (issue #7).";
+  t.json["notes"] = t.notes;
+  return t;
+}
+
+}  // namespace caper::ablation

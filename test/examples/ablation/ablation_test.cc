@@ -1,0 +1,178 @@
+// The ablations of issue #7 (examples/ablation/ablation.h) on the small forward hop
+// (test/data/forward_hop.yaml), each asserting the direction the physics implies: a too-short
+// flight gets no plan, a longer manual flight saturates the rear legs at least as long as the
+// optimal timings, the integrators agree on the hop's success, friction 1.0 still lands it, and
+// Ipopt and NLopt find the same SRB optimum. ctest runs each TEST in its own process, so the
+// expensive solves are shared inside one TEST.
+
+#include "examples/ablation/ablation.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "examples/ablation/manual_timing_planner.h"
+#include "optimization/jump_task/jump_task_loader.h"
+#include "optimization/srb_timing/solve_srb_timing.h"
+#include "systems/planners/full_body_planner.h"
+#include "systems/plant/a1_plant.h"
+#include "test/support/cli_runner.h"
+
+namespace caper::ablation {
+namespace {
+
+namespace fs = std::filesystem;
+
+opt::JumpTask Hop() {
+  return opt::LoadTask(std::string(CAPER_SOURCE_DIR) + "/test/data/forward_hop.yaml");
+}
+
+TEST(AblationTest, FixedTimingsAndSaturationMeasure) {
+  const opt::JumpTask hop = Hop();
+  const opt::JumpTask fixed = TaskWithFixedTimings(hop, {0.5, 0.05});
+  EXPECT_EQ(fixed.phases[1].min_duration, 0.05);
+  EXPECT_EQ(fixed.phases[1].max_duration, 0.05);
+  EXPECT_LE(fixed.min_total_time, 0.55);
+  EXPECT_THROW(TaskWithFixedTimings(hop, {0.5}), std::invalid_argument);
+  EXPECT_THROW(TaskWithFixedTimings(hop, {0.5, 0.0}), std::invalid_argument);
+
+  opt::JointPlan plan;
+  plan.dt = 0.01;
+  plan.joint_torques = Eigen::MatrixXd::Zero(12, 5);
+  plan.q = Eigen::MatrixXd::Zero(19, 5);
+  plan.joint_torques(7, 1) = -33.4;  // saturated (≥ 0.99 · 33.5 = 33.165)
+  plan.joint_torques(8, 2) = 33.5;
+  plan.joint_torques(0, 3) = 33.5;  // a front joint: not counted
+  const TorqueSaturation s = PlanTorqueSaturation(plan, {6, 7, 8, 9, 10, 11}, 33.5, 0.99);
+  EXPECT_DOUBLE_EQ(s.peak_nm, 33.5);
+  EXPECT_NEAR(s.saturated_s, 0.02, 1e-12);
+  EXPECT_THROW(PlanTorqueSaturation(plan, {12}, 33.5, 0.99), std::invalid_argument);
+}
+
+// The paper's Fig. 4/5 comparison on the hop: optimal timings, a long manual flight (the task's
+// upper bound, 300 ms) and a flight too short for the legs (30 ms).
+TEST(AblationTest, TimingManualAgainstOptimal) {
+  const opt::JumpTask hop = Hop();
+  AblationOptions options;
+  options.simulation.pipeline.full_body.full_body.solver.max_wall_time_s = 60.0;
+  const std::vector<TimingRow> rows = TimingAblation(
+      hop, {{"optimal", {}}, {"manual long", {0.4, 0.3}}, {"too short", {0.4, 0.03}}}, options);
+  ASSERT_EQ(rows.size(), 3u);
+  const TimingRow &optimal = rows[0], &manual = rows[1], &too_short = rows[2];
+
+  EXPECT_TRUE(optimal.planned) << optimal.srb_status << " / " << optimal.full_body_status;
+  EXPECT_TRUE(optimal.simulated);
+  EXPECT_TRUE(optimal.outcome.success) << optimal.outcome.failure;
+  ASSERT_EQ(manual.durations.size(), 2u);
+  EXPECT_NEAR(manual.durations[1], 0.3, 1e-9);  // the planner kept the manual timings
+  EXPECT_GE(manual.rear.saturated_s, optimal.rear.saturated_s);
+  EXPECT_GT(manual.rear.peak_nm, 0.0);
+  // The too-short flight gets no plan, and the row says which stage failed.
+  EXPECT_FALSE(too_short.planned);
+  EXPECT_FALSE(too_short.simulated);
+  EXPECT_TRUE(too_short.srb_status != "ok" || too_short.full_body_status != "ok");
+
+  const AblationTable table = TimingTable(hop, rows);
+  EXPECT_EQ(table.rows.size(), 3u);
+  EXPECT_EQ(table.json["rows"].size(), 3u);
+  EXPECT_FALSE(table.json["rows"][2]["planned"].get<bool>());
+  const std::string md = ToMarkdown(table);
+  std::cout << md;
+  EXPECT_NE(md.find("| too short |"), std::string::npos) << md;
+}
+
+// Landing, integrator and plant ablations on one plan of the hop.
+TEST(AblationTest, LandingIntegratorAndPlantOnTheHop) {
+  const opt::JumpTask hop = Hop();
+  const opt::SrbPlan srb = opt::SolveSrbTiming(hop);
+  ASSERT_TRUE(srb.ok());
+  const std::unique_ptr<MultibodyPlant> plant = MakeA1Plant();
+  const opt::FullBodyResult full_body = PlanFullBody(plant->model(), hop, srb);
+  ASSERT_TRUE(full_body.ok()) << full_body.solver.backend_status;
+  const opt::JointPlan& plan = full_body.plan;
+  const double weight = plant->model().TotalMass() * 9.81;
+  const AblationOptions options;
+
+  {
+    SCOPED_TRACE("landing: QP against a posture PD");
+    const std::vector<LandingRow> rows = LandingAblation(hop, srb, plan, options);
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_TRUE(rows[0].outcome.success) << rows[0].outcome.failure;
+    for (const LandingRow& r : rows) {
+      EXPECT_GT(r.outcome.touchdown_time_s, 0.3) << r.controller;
+      EXPECT_GT(r.peak_normal_force_n, weight) << r.controller;  // an impact, not a rest
+      EXPECT_GE(r.peak_normal_force_n, r.peak_foot_force_n);
+      EXPECT_GE(r.max_tilt_deg, r.outcome.final_tilt_deg - 1e-9);
+    }
+    EXPECT_EQ(LandingTable(hop, rows).rows.size(), 2u);
+  }
+  {
+    SCOPED_TRACE("integrator: every method on the same plans");
+    const std::vector<IntegratorRow> rows = IntegratorAblation(hop, srb, plan, options);
+    ASSERT_EQ(rows.size(), 4u);
+    for (const IntegratorRow& r : rows) {
+      EXPECT_EQ(r.outcome.success, rows[0].outcome.success) << r.integrator;
+      EXPECT_NEAR(r.outcome.final_position_error_m, rows[0].outcome.final_position_error_m, 0.02)
+          << r.integrator;
+      EXPECT_GT(r.outcome.realtime_factor, 0.0);
+    }
+    EXPECT_TRUE(rows[0].outcome.success) << rows[0].outcome.failure;
+  }
+  {
+    SCOPED_TRACE("plant: heavier, less and more friction, plans unchanged");
+    const std::unique_ptr<MultibodyPlant> heavy = MakeHeavierA1Plant(hop, 1.1);
+    EXPECT_NEAR(heavy->model().TotalMass(), 1.1 * plant->model().TotalMass(), 1e-9);
+    const std::vector<PlantRow> rows = PlantAblation(hop, srb, plan, options);
+    ASSERT_EQ(rows.size(), 4u);
+    EXPECT_TRUE(rows[0].outcome.success) << rows[0].outcome.failure;
+    EXPECT_EQ(rows[3].plant, "friction 1.0");
+    EXPECT_TRUE(rows[3].outcome.success) << rows[3].outcome.failure;
+    EXPECT_EQ(PlantTable(hop, rows).json["rows"].size(), 4u);
+  }
+}
+
+TEST(AblationTest, SolverIpoptAndNloptAgreeOnAReducedHop) {
+  const opt::JumpTask hop = Hop();
+  const std::vector<SolverRow> rows = SolverAblation(hop, 0.4);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const SolverRow& r : rows) EXPECT_TRUE(r.report.success) << r.backend;
+  EXPECT_NEAR(rows[1].report.objective, rows[0].report.objective,
+              1e-3 * std::abs(rows[0].report.objective));
+  for (size_t i = 0; i < rows[0].durations.size(); ++i) {
+    EXPECT_NEAR(rows[1].durations[i], rows[0].durations[i], 5e-3);
+  }
+}
+
+TEST(AblationTest, CliWritesTheTableAndRejectsBadInput) {
+  using caper::testing::RunCaper;
+  const fs::path out = caper::testing::FreshTempDir("ablate_cli");
+  const std::string hop = std::string(CAPER_SOURCE_DIR) + "/test/data/forward_hop.yaml";
+  const auto r = RunCaper("ablate solver " + hop + " --knot-scale 0.3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| NLopt SLSQP |"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "ablation.md"));
+  const nlohmann::json j =
+      nlohmann::json::parse(caper::testing::ReadFileText(out / "ablation.json"));
+  EXPECT_EQ(j["ablation"], "solver");
+  EXPECT_EQ(j["rows"].size(), 2u);
+
+  const auto model = RunCaper("ablate model " + hop + " --out " + (out / "model").string());
+  EXPECT_EQ(model.code, 0) << model.err;
+  EXPECT_NE(model.out.find("not implemented"), std::string::npos);
+
+  for (const std::string& bad :
+       std::vector<std::string>{"ablate bogus", "ablate solver no_such_task",
+                                "ablate solver " + hop + " --knot-scale -1"}) {
+    const auto b = RunCaper(bad + " --out " + (out / "bad").string());
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+  }
+}
+
+}  // namespace
+}  // namespace caper::ablation
