@@ -43,6 +43,12 @@ std::string Durations(const std::vector<double>& durations) {
   return s + " ms";
 }
 
+// "failed: <block>: ... failed: Ipopt: X (status y)" -> "failed: Ipopt: X (status y)".
+std::string ShortStatus(const std::string& status) {
+  const size_t at = status.rfind(" failed: ");
+  return at == std::string::npos ? status : "failed: " + status.substr(at + 9);
+}
+
 std::string Verdict(const JumpOutcome& o) { return o.success ? "success" : "FAIL: " + o.failure; }
 
 ordered_json OutcomeJson(const JumpOutcome& o) {
@@ -195,7 +201,7 @@ AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow
                {"timings", "T_i", "SRB", "full body", "solve (s)", "peak rear τ (N·m)",
                 "rear τ at limit (ms)", "closed loop", "COM error (m)"});
   for (const TimingRow& r : rows) {
-    t.rows.push_back({r.label, Durations(r.durations), r.srb_status == "ok" ? "ok" : r.srb_status,
+    t.rows.push_back({r.label, Durations(r.durations), ShortStatus(r.srb_status),
                       r.full_body_status, Fixed(r.full_body_solve_s, 1), Fixed(r.rear.peak_nm, 1),
                       Fixed(r.rear.saturated_s * 1e3, 0),
                       r.simulated ? Verdict(r.outcome) : "not run (no plan)",
