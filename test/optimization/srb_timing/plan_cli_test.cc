@@ -1,13 +1,8 @@
 // `caper plan` and `caper tasks`: runs the built binary (CAPER_CLI) on good and bad inputs.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,40 +10,17 @@
 #include <nlohmann/json.hpp>
 
 #include "optimization/jump_task/jump_task_loader.h"
+#include "test/support/cli_runner.h"
 
 namespace caper::opt {
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = caper::testing::CliResult;
+using caper::testing::RunCaper;
 
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+std::filesystem::path TempDir() { return caper::testing::FreshTempDir("plan_cli"); }
 
-std::filesystem::path TempDir() {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("caper_plan_cli_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-Result RunCli(const std::string& args) {
-  const std::filesystem::path dir = TempDir();
-  const std::string command = std::string(CAPER_CLI) + " " + args + " > " +
-                              (dir / "out.txt").string() + " 2> " + (dir / "err.txt").string();
-  const int status = std::system(command.c_str());
-  Result result;
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = ReadAll(dir / "out.txt");
-  result.err = ReadAll(dir / "err.txt");
-  return result;
-}
+Result RunCli(const std::string& args) { return RunCaper(args); }
 
 int CountLines(const std::string& text) {
   int lines = 0;
