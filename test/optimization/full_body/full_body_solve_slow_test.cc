@@ -18,6 +18,10 @@ using testing::HopTask;
 FullBodyOptions ReducedOptions() {
   FullBodyOptions options;
   options.dt = 0.02;
+  // The hand-made hop reference ends at the take-off COM height with the joints at the standing
+  // pose, which no flight reaches within the 2 cm final-COM box (an SRB plan's touchdown pose
+  // does): the final base pose is left to the terminal cost here.
+  options.final_com_tolerance = -1.0;
   return options;
 }
 
