@@ -187,8 +187,22 @@ std::vector<TimingRow> TimingAblation(const opt::JumpTask& task,
                                       options.saturation_fraction);
     }
     if (row.planned) {
-      row.outcome = SimulateJump(task, srb, full_body.plan, options.simulation).outcome;
+      const JumpSimulationResult sim = SimulateJump(task, srb, full_body.plan, options.simulation);
+      row.outcome = sim.outcome;
       row.simulated = true;
+      const VectorLog& tau = sim.logs.tau;
+      for (int i = 0; i + 1 < tau.num_samples(); ++i) {
+        if (row.outcome.touchdown_time_s >= 0.0 && tau.time(i) >= row.outcome.touchdown_time_s) {
+          break;
+        }
+        bool saturated = false;
+        for (const int j : options.rear_joints) {
+          const double t = std::abs(tau.value(i)[j]);
+          row.rear_applied.peak_nm = std::max(row.rear_applied.peak_nm, t);
+          if (t >= options.saturation_fraction * options.torque_limit_nm) saturated = true;
+        }
+        if (saturated) row.rear_applied.saturated_s += tau.time(i + 1) - tau.time(i);
+      }
     }
     rows.push_back(std::move(row));
   }
@@ -204,6 +218,7 @@ AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow
     t.rows.push_back({r.label, Durations(r.durations), ShortStatus(r.srb_status),
                       r.full_body_status, Fixed(r.full_body_solve_s, 1), Fixed(r.rear.peak_nm, 1),
                       Fixed(r.rear.saturated_s * 1e3, 0),
+                      r.simulated ? Fixed(r.rear_applied.saturated_s * 1e3, 0) : "-",
                       r.simulated ? Verdict(r.outcome) : "not run (no plan)",
                       r.simulated ? Fixed(r.outcome.final_position_error_m, 3) : "-"});
     ordered_json j;
@@ -215,12 +230,15 @@ AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow
     j["full_body_solve_time_s"] = r.full_body_solve_s;
     j["peak_rear_torque_nm"] = r.rear.peak_nm;
     j["rear_torque_saturated_s"] = r.rear.saturated_s;
+    j["closed_loop_rear_torque_saturated_s"] = r.rear_applied.saturated_s;
+    j["closed_loop_peak_rear_torque_nm"] = r.rear_applied.peak_nm;
     j["closed_loop"] = r.simulated ? OutcomeJson(r.outcome) : ordered_json();
     t.json["rows"].push_back(j);
   }
   t.notes =
       "Rear τ at limit: plan time with some rear-leg joint at |τ| ≥ 0.99 · 33.5 N·m (10 ms "
-      "knots; for a failed solve, of its last iterate). Manual rows: the SRB problem solved with "
+      "knots; for a failed solve, of its last iterate); closed loop: the same for the torque the "
+      "plant applies, 1 kHz, before touchdown. Manual rows: the SRB problem solved with "
       "each T_i fixed (ManualTimingPlanner in place of SrbPlanner).";
   t.json["notes"] = t.notes;
   return t;

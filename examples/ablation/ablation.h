@@ -69,6 +69,9 @@ struct TimingRow {
   TorqueSaturation rear;  ///< rear-leg torques of the full-body plan (also for a failed solve)
   bool simulated = false;
   JumpOutcome outcome;  ///< the closed loop, when planned
+  /// Closed loop, before touchdown: time (1 kHz samples) with some rear-leg joint's applied
+  /// torque at |τ| ≥ fraction · limit, and its peak.
+  TorqueSaturation rear_applied;
 };
 
 /// For each variant: the pipeline's planners with the SRB planner swapped for a
