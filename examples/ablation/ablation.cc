@@ -210,10 +210,10 @@ std::vector<TimingRow> TimingAblation(const opt::JumpTask& task,
 }
 
 AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow>& rows) {
-  AblationTable t =
-      NewTable("timing", task,
-               {"timings", "T_i", "SRB", "full body", "solve (s)", "peak rear τ (N·m)",
-                "rear τ at limit (ms)", "closed loop", "COM error (m)"});
+  AblationTable t = NewTable("timing", task,
+                             {"timings", "T_i", "SRB", "full body", "solve (s)",
+                              "peak rear τ (N·m)", "rear τ at limit (ms)",
+                              "closed loop: rear τ at limit (ms)", "closed loop", "COM error (m)"});
   for (const TimingRow& r : rows) {
     t.rows.push_back({r.label, Durations(r.durations), ShortStatus(r.srb_status),
                       r.full_body_status, Fixed(r.full_body_solve_s, 1), Fixed(r.rear.peak_nm, 1),

@@ -55,11 +55,13 @@ TEST(AblationTest, FixedTimingsAndSaturationMeasure) {
 }
 
 // The paper's Fig. 4/5 comparison on the hop: optimal timings, a long manual flight (the task's
-// upper bound, 300 ms) and a flight too short for the legs (30 ms).
+// upper bound, 300 ms) and a flight too short for the legs (30 ms). Each full-body solve is capped
+// at 45 s of CPU (Ipopt's max_cpu_time) so that the default run stays short: a capped solve is
+// reported with its status like any failure, and its last iterate's torques are still measured.
 TEST(AblationTest, TimingManualAgainstOptimal) {
   const opt::JumpTask hop = Hop();
   AblationOptions options;
-  options.simulation.pipeline.full_body.full_body.solver.max_wall_time_s = 60.0;
+  options.simulation.pipeline.full_body.full_body.solver.max_wall_time_s = 45.0;
   const std::vector<TimingRow> rows = TimingAblation(
       hop, {{"optimal", {}}, {"manual long", {0.4, 0.3}}, {"too short", {0.4, 0.03}}}, options);
   ASSERT_EQ(rows.size(), 3u);
@@ -81,6 +83,7 @@ TEST(AblationTest, TimingManualAgainstOptimal) {
   EXPECT_EQ(table.rows.size(), 3u);
   EXPECT_EQ(table.json["rows"].size(), 3u);
   EXPECT_FALSE(table.json["rows"][2]["planned"].get<bool>());
+  for (const auto& row : table.rows) EXPECT_EQ(row.size(), table.columns.size());
   const std::string md = ToMarkdown(table);
   std::cout << md;
   EXPECT_NE(md.find("| too short |"), std::string::npos) << md;
