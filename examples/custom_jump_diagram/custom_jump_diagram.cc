@@ -1,6 +1,7 @@
 // A user's own diagram: the paper's Fig. 2 for one jump, built from the planner blocks to the
 // plant with AddJumpPipeline, with one block swapped: the landing QP replaced by a plain
-// posture-holding PD (posture_hold_controller.h). Runs the closed loop and prints the landing.
+// posture-holding joint PD (the landing ablation's PosturePdController; any block with the ports
+// `state`, `contact`, `q_des` -> `tau` fits). Runs the closed loop and prints the landing.
 //
 //   custom_jump_diagram [TASK]   (a built-in task name or a YAML file; default: lateral_jump)
 //
@@ -13,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "examples/custom_jump_diagram/posture_hold_controller.h"
+#include "examples/ablation/posture_pd_controller.h"
 #include "framework/core/diagram_builder.h"
 #include "framework/math/so3.h"
 #include "framework/simulator/simulator.h"
@@ -28,8 +29,8 @@ int main(int argc, char** argv) {
 
     DiagramBuilder builder("custom_jump");
     JumpPipelineBlocks blocks;
-    // The one swapped block: anything with the ports `state`, `contact`, `q_des` -> `tau`.
-    blocks.landing_controller = std::make_unique<examples::PostureHoldController>(
+    // The one swapped block.
+    blocks.landing_controller = std::make_unique<ablation::PosturePdController>(
         JointStateLayout::FloatingBase(12), 4, /*kp=*/40.0, /*kd=*/1.0);
     const JumpPipeline pipeline = AddJumpPipeline(&builder, task, std::move(blocks));
     const std::unique_ptr<Diagram> diagram = builder.Build();
