@@ -7,6 +7,7 @@
 
 #include "examples/ablation/ablation.h"
 #include "examples/cli/jump_run.h"
+#include "optimization/srb_timing/solve_srb_timing.h"
 
 namespace caper::cli {
 namespace {
@@ -63,6 +64,18 @@ int Ablate(const AblateArguments& a) {
                                   ablation::SolverAblation(task, args.knot_scale));
   } else if (a.kind == "model") {
     table = ablation::ModelTableNotImplemented(task);
+  } else if (a.kind == "timing") {
+    // Only the optimal timings are needed up front: the optimal row's full-body solve is one of
+    // the ablation's rows (a failure there is reported in the table, not an exit).
+    const opt::SrbPlan srb = opt::SolveSrbTiming(task, options.simulation.pipeline.srb);
+    if (!srb.ok()) {
+      std::cerr << "caper ablate: the SRB timing optimization of '" << task.name
+                << "' failed: " << srb.report.backend_status << "\n";
+      return 1;
+    }
+    table = ablation::TimingTable(
+        task, ablation::TimingAblation(task, ablation::PaperTimingVariants(task, srb.durations),
+                                       options));
   } else {
     const JumpRunOptions plan_options = PlanOptions(args);
     MakeRunDirectory(plan_options.out_dir);
@@ -76,11 +89,7 @@ int Ablate(const AblateArguments& a) {
                 << "); see " << args.out << "/plan\n";
       return 1;
     }
-    if (a.kind == "timing") {
-      table = ablation::TimingTable(
-          task, ablation::TimingAblation(
-                    task, ablation::PaperTimingVariants(task, plans.srb.durations), options));
-    } else if (a.kind == "landing") {
+    if (a.kind == "landing") {
       table = ablation::LandingTable(
           task, ablation::LandingAblation(task, plans.srb, plans.joint_plan, options));
     } else if (a.kind == "integrator") {
