@@ -31,7 +31,8 @@ struct AblationTable {
 /// The table as Markdown: a "### ablation: task" heading, the table, the notes.
 std::string ToMarkdown(const AblationTable& table);
 
-/// Settings shared by the ablations.
+/// Settings shared by the ablations (pass a named object: GCC 12 warns, falsely, about a
+/// defaulted temporary of it).
 struct AblationOptions {
   JumpSimulationOptions simulation;  ///< also carries the pipeline's options (planners, gains)
   /// Rear-leg joints (indices into the 12 joints, A1 order FR, FL, RR, RL × hip, thigh, calf).
@@ -81,7 +82,7 @@ struct TimingRow {
 /// a failed solve; throws std::invalid_argument for durations that do not fit the task.
 std::vector<TimingRow> TimingAblation(const opt::JumpTask& task,
                                       const std::vector<TimingVariant>& variants,
-                                      const AblationOptions& options = {});
+                                      const AblationOptions& options);
 AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow>& rows);
 
 /// The paper's manual choice for a task: its optimal stance durations and a long flight of
@@ -106,7 +107,7 @@ struct LandingRow {
 /// PosturePdController (kp, kd) swapped in. Throws what SimulateJump throws.
 std::vector<LandingRow> LandingAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
                                         const opt::JointPlan& joint_plan,
-                                        const AblationOptions& options = {}, double kp = 40.0,
+                                        const AblationOptions& options, double kp = 40.0,
                                         double kd = 1.0);
 AblationTable LandingTable(const opt::JumpTask& task, const std::vector<LandingRow>& rows);
 
@@ -122,7 +123,7 @@ struct IntegratorRow {
 };
 std::vector<IntegratorRow> IntegratorAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
                                               const opt::JointPlan& joint_plan,
-                                              const AblationOptions& options = {});
+                                              const AblationOptions& options);
 AblationTable IntegratorTable(const opt::JumpTask& task, const std::vector<IntegratorRow>& rows);
 
 // ---------------------------------------------------------------------------------------------
@@ -162,7 +163,7 @@ std::unique_ptr<MultibodyPlant> MakeHeavierA1Plant(const opt::JumpTask& task, do
 /// swapped, the plans unchanged.
 std::vector<PlantRow> PlantAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
                                     const opt::JointPlan& joint_plan,
-                                    const AblationOptions& options = {});
+                                    const AblationOptions& options);
 AblationTable PlantTable(const opt::JumpTask& task, const std::vector<PlantRow>& rows);
 
 /// The ablation of the paper's ref. [9] baseline (SRB + full-body kinematics planner), listed as
