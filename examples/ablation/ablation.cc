@@ -1,4 +1,5 @@
 #include "examples/ablation/ablation.h"
+#include "systems/pipeline/jump_outcome_json.h"
 
 #include <algorithm>
 #include <chrono>
@@ -50,21 +51,6 @@ std::string ShortStatus(const std::string& status) {
 }
 
 std::string Verdict(const JumpOutcome& o) { return o.success ? "success" : "FAIL: " + o.failure; }
-
-ordered_json OutcomeJson(const JumpOutcome& o) {
-  ordered_json j;
-  j["success"] = o.success;
-  j["failure"] = o.failure;
-  j["touchdown_time_s"] = o.touchdown_time_s;
-  j["final_position_error_m"] = o.final_position_error_m;
-  j["final_yaw_error_deg"] = o.final_yaw_error_deg;
-  j["final_tilt_deg"] = o.final_tilt_deg;
-  j["max_tilt_after_landing_deg"] = o.max_tilt_after_landing_deg;
-  j["body_contact"] = o.body_contact;
-  j["max_torque_nm"] = o.max_torque_nm;
-  j["realtime_factor"] = o.realtime_factor;
-  return j;
-}
 
 AblationTable NewTable(const std::string& ablation, const opt::JumpTask& task,
                        std::vector<std::string> columns) {
@@ -232,7 +218,7 @@ AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow
     j["rear_torque_saturated_s"] = r.rear.saturated_s;
     j["closed_loop_rear_torque_saturated_s"] = r.rear_applied.saturated_s;
     j["closed_loop_peak_rear_torque_nm"] = r.rear_applied.peak_nm;
-    j["closed_loop"] = r.simulated ? OutcomeJson(r.outcome) : ordered_json();
+    j["closed_loop"] = r.simulated ? JumpOutcomeToJson(r.outcome) : ordered_json();
     t.json["rows"].push_back(j);
   }
   t.notes =
@@ -323,7 +309,7 @@ AblationTable LandingTable(const opt::JumpTask& task, const std::vector<LandingR
     j["peak_foot_force_n"] = r.peak_foot_force_n;
     j["max_tilt_deg"] = r.max_tilt_deg;
     j["settle_time_s"] = r.settle_time_s;
-    j["closed_loop"] = OutcomeJson(r.outcome);
+    j["closed_loop"] = JumpOutcomeToJson(r.outcome);
     t.json["rows"].push_back(j);
   }
   t.notes =
@@ -363,7 +349,7 @@ AblationTable IntegratorTable(const opt::JumpTask& task, const std::vector<Integ
                       Fixed(o.final_tilt_deg, 2), Fixed(o.realtime_factor, 2)});
     ordered_json j;
     j["integrator"] = r.integrator;
-    j["closed_loop"] = OutcomeJson(o);
+    j["closed_loop"] = JumpOutcomeToJson(o);
     t.json["rows"].push_back(j);
   }
   return t;
@@ -487,7 +473,7 @@ AblationTable PlantTable(const opt::JumpTask& task, const std::vector<PlantRow>&
                       Fixed(o.max_tilt_after_landing_deg, 1), Fixed(o.max_torque_nm, 1)});
     ordered_json j;
     j["plant"] = r.plant;
-    j["closed_loop"] = OutcomeJson(o);
+    j["closed_loop"] = JumpOutcomeToJson(o);
     t.json["rows"].push_back(j);
   }
   t.notes =

@@ -306,23 +306,6 @@ void WriteSimulationLogs(const std::string& dir, const opt::SrbPlan& srb,
   WriteCsv((d / "mode.csv").string(), mode_names, t, mode);
 }
 
-nlohmann::ordered_json OutcomeJson(const JumpOutcome& o) {
-  nlohmann::ordered_json j;
-  j["success"] = o.success;
-  j["failure"] = o.failure;
-  j["touchdown_time_s"] = o.touchdown_time_s;
-  j["final_position_error_m"] = o.final_position_error_m;
-  j["final_yaw_error_deg"] = o.final_yaw_error_deg;
-  j["final_tilt_deg"] = o.final_tilt_deg;
-  j["max_tilt_after_landing_deg"] = o.max_tilt_after_landing_deg;
-  j["body_contact"] = o.body_contact;
-  j["max_torque_nm"] = o.max_torque_nm;
-  j["max_commanded_torque_nm"] = o.max_commanded_torque_nm;
-  j["simulated_time_s"] = o.simulated_time_s;
-  j["realtime_factor"] = o.realtime_factor;
-  return j;
-}
-
 nlohmann::ordered_json WriteSummary(const std::string& dir, const opt::JumpTask& task,
                                     const JumpPlans& plans,
                                     const nlohmann::ordered_json& simulation) {

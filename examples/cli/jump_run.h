@@ -14,6 +14,7 @@
 #include "optimization/full_body/joint_plan.h"
 #include "optimization/jump_task/jump_task.h"
 #include "optimization/srb_timing/srb_plan.h"
+#include "systems/pipeline/jump_outcome_json.h"
 #include "systems/pipeline/jump_simulation.h"
 
 namespace caper::cli {
@@ -70,9 +71,6 @@ void WriteJointPlanCsv(const std::string& dir, const opt::JointPlan& plan);
 /// Writes the 1 kHz CSV logs of a simulation into `dir`.
 void WriteSimulationLogs(const std::string& dir, const opt::SrbPlan& srb,
                          const JumpSimulationResult& result);
-
-/// The `simulation` section of summary.json.
-nlohmann::ordered_json OutcomeJson(const JumpOutcome& outcome);
 
 /// Writes `dir`/summary.json (the run's summary; `simulation` may be null) and returns it.
 nlohmann::ordered_json WriteSummary(const std::string& dir, const opt::JumpTask& task,

@@ -95,7 +95,7 @@ int Run(const RunArguments& a, bool simulate) {
     const JumpSimulationResult result =
         SimulateJump(task, plans.srb, plans.joint_plan, options.simulation);
     WriteSimulationLogs(options.out_dir, plans.srb, result);
-    simulation = OutcomeJson(result.outcome);
+    simulation = JumpOutcomeToJson(result.outcome);
     success = result.outcome.success;
     if (!a.json) PrintOutcome(result.outcome);
   }
@@ -141,7 +141,7 @@ int Simulate(const SimulateArguments& a) {
   const JumpSimulationResult result = SimulateJump(task, plans.srb, plans.joint_plan, options);
   WriteSimulationLogs(a.dir, plans.srb, result);
   const nlohmann::ordered_json summary =
-      WriteSummary(a.dir, task, plans, OutcomeJson(result.outcome));
+      WriteSummary(a.dir, task, plans, JumpOutcomeToJson(result.outcome));
   WriteRunReport(a.dir, a.json);
   if (a.json) {
     std::cout << summary.dump(2) << "\n";
