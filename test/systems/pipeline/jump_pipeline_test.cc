@@ -162,7 +162,12 @@ TEST(JumpPipelineTest, AReplacementWithoutThePortsIsNamed) {
   JumpPipelineBlocks blocks;
   blocks.full_body_planner =
       std::make_unique<ConstantValueSource<opt::JointPlan>>(opt::JointPlan{}, "plan");
-  EXPECT_THROW(AddJumpPipeline(&builder, StandTask(), std::move(blocks)), std::exception);
+  try {
+    AddJumpPipeline(&builder, StandTask(), std::move(blocks));
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("joint_plan"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
