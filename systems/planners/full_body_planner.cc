@@ -8,6 +8,7 @@
 #include "models/a1/a1_parameters.h"
 #include "optimization/full_body/full_body_reference.h"
 #include "systems/controllers/leg_kinematics.h"
+#include "systems/planners/leg_inverse_kinematics.h"
 
 namespace caper {
 
@@ -49,27 +50,14 @@ void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerO
   legs.Update(q_end);
   std::vector<Eigen::Vector3d> posture(legs.num_feet());
   for (int f = 0; f < legs.num_feet(); ++f) posture[f] = legs.foot_position(f);
-  const int joint_offset = legs.layout().joint_position_offset;
   const double ramp_knots = std::max(1.0, 0.5 * (n - first));
   Eigen::VectorXd q = q_end;
   for (int k = first; k < n; ++k) {
     const double s = std::min(1.0, (k - first + 1) / ramp_knots);
     q = plan->q.col(k);
     for (int f = 0; f < legs.num_feet(); ++f) {
-      const Eigen::Vector3d target = posture[f] + s * extension;
       // Newton on the leg's 3 joints from the posture (a few steps: the move is centimetres).
-      for (int it = 0; it < 20; ++it) {
-        legs.Update(q);
-        const Eigen::Vector3d error = target - legs.foot_position(f);
-        if (error.norm() < 1e-9) break;
-        const Eigen::Vector3d step = legs.jacobian(f).leftCols<3>().partialPivLu().solve(error);
-        const std::vector<int>& joints = legs.leg_joints(f);
-        for (int j = 0; j < 3; ++j) {
-          const int iq = joint_offset + joints[j];
-          q[iq] = std::clamp(q[iq] + step[j], model.lower_position_limit[iq],
-                             model.upper_position_limit[iq]);
-        }
-      }
+      SolveLegInverseKinematics(legs, f, posture[f] + s * extension, &q);
     }
     legs.Update(q);
     plan->q.col(k).tail(plan->num_joints()) = q.tail(plan->num_joints());
