@@ -15,8 +15,10 @@
 
 #include "examples/ablation/manual_timing_planner.h"
 #include "examples/ablation/posture_pd_controller.h"
+#include "examples/ablation/srb_kinematics_planner.h"
 #include "framework/core/diagram_builder.h"
 #include "framework/math/so3.h"
+#include "framework/primitives/constant_value_source.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/urdf_parser.h"
 #include "optimization/jump_task/task_terrain.h"
@@ -62,6 +64,12 @@ AblationTable NewTable(const std::string& ablation, const opt::JumpTask& task,
   t.json["task"] = task.name;
   t.json["rows"] = ordered_json::array();
   return t;
+}
+
+// Heading (world-z yaw, deg) of the trunk in a configuration or state (quaternion at 3..6).
+double YawDeg(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const Eigen::Matrix3d r = math::QuaternionToRotation(q.segment<4>(3));
+  return std::atan2(r(1, 0), r(0, 0)) * kDeg;
 }
 
 double TiltDeg(const Eigen::Ref<const Eigen::VectorXd>& state) {
@@ -484,12 +492,132 @@ AblationTable PlantTable(const opt::JumpTask& task, const std::vector<PlantRow>&
   return t;
 }
 
-AblationTable ModelTableNotImplemented(const opt::JumpTask& task) {
-  AblationTable t = NewTable("model", task, {"planner", "status"});
-  t.rows.push_back({"SRB + full-body kinematics (paper ref. [9])", "not implemented"});
-  t.rows.push_back({"full-body TO (standard)", "see `caper run`"});
-  t.json["rows"].push_back({{"planner", "srb_kinematics"}, {"status", "not implemented"}});
-  t.notes = "The baseline planner of the paper's Fig. 3 is not implemented yet (issue #7).";
+// ---------------------------------------------------------------------------------------------
+// model
+
+std::vector<ModelRow> ModelAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
+                                    const opt::JointPlan& joint_plan_full_body,
+                                    const AblationOptions& options) {
+  const JumpPipelineOptions& pipeline_options = options.simulation.pipeline;
+  const double target_yaw =
+      TaskLandingSetpoint(task, pipeline_options.landing.setpoint.height).yaw * kDeg;
+  std::vector<int> all_joints(joint_plan_full_body.num_joints());
+  for (int j = 0; j < joint_plan_full_body.num_joints(); ++j) all_joints[j] = j;
+  const auto run = [&](ModelRow row, const opt::JointPlan& plan) {
+    row.planned = true;
+    row.status = "ok";
+    row.target_yaw_deg = target_yaw;
+    row.plan_final_yaw_deg = YawDeg(plan.q.col(plan.num_knots() - 1));
+    row.torque = PlanTorqueSaturation(plan, all_joints, options.torque_limit_nm,
+                                      options.saturation_fraction);
+    const JumpSimulationResult sim = SimulateJump(task, srb, plan, options.simulation);
+    row.simulated = true;
+    row.outcome = sim.outcome;
+    const VectorLog& state = sim.logs.state;
+    if (state.num_samples() > 0) {
+      row.closed_loop_final_yaw_deg = YawDeg(state.value(state.num_samples() - 1));
+      row.touchdown_yaw_deg = row.closed_loop_final_yaw_deg;
+      for (int i = 0; i < state.num_samples() && row.outcome.touchdown_time_s >= 0.0; ++i) {
+        if (state.time(i) >= row.outcome.touchdown_time_s) {
+          row.touchdown_yaw_deg = YawDeg(state.value(i));
+          break;
+        }
+      }
+    }
+    row.touchdown_yaw_error_deg =
+        std::abs(std::remainder(row.touchdown_yaw_deg - target_yaw, 360.0));
+    return row;
+  };
+
+  std::vector<ModelRow> rows;
+  ModelRow full_body;
+  full_body.planner = "full-body TO (standard)";
+  rows.push_back(run(full_body, joint_plan_full_body));
+
+  ModelRow baseline;
+  baseline.planner = "SRB + full-body kinematics (ref. [9])";
+  baseline.kinematics_baseline = true;
+  baseline.target_yaw_deg = target_yaw;
+  opt::JointPlan plan;
+  try {
+    DiagramBuilder builder("model_ablation");
+    JumpPipelineBlocks blocks;
+    std::unique_ptr<MultibodyPlant> plant =
+        MakeA1Plant(opt::TaskTerrain(task), pipeline_options.plant);
+    const multibody::Model model = plant->model();
+    blocks.plant = std::move(plant);
+    blocks.srb_planner = std::make_unique<ConstantValueSource<opt::SrbPlan>>(srb, "srb_plan");
+    const SrbKinematicsPlannerOptions baseline_options =
+        SrbKinematicsPlannerOptions::FromFullBody(pipeline_options.full_body);
+    // THE SWAP: the full-body planner becomes SRB + joint-space kinematics (no torque variables).
+    blocks.full_body_planner =
+        std::make_unique<SrbKinematicsPlanner>(model, task, baseline_options);
+    const JumpPipeline p = AddJumpPipeline(&builder, task, std::move(blocks), pipeline_options);
+    const std::unique_ptr<Diagram> diagram = builder.Build();
+    const std::unique_ptr<Context> context = diagram->CreateDefaultContext();
+    plan = p.full_body_planner->GetOutputPort("joint_plan")
+               .Eval<opt::JointPlan>(diagram->GetSubsystemContext(*p.full_body_planner, *context));
+    // The block's push-off allowance, from the same (deterministic) function it runs.
+    SrbKinematicsReport report;
+    PlanSrbKinematics(model, task, srb, baseline_options, p.full_body_planner->get_name(), &report);
+    baseline.early_lift_off_knots = report.early_lift_off_knots;
+    baseline.max_lift_off_deficit_m = report.max_lift_off_deficit_m;
+  } catch (const std::runtime_error& e) {
+    baseline.status = std::string("no plan: ") + e.what();
+    rows.push_back(baseline);
+    return rows;
+  }
+  rows.push_back(run(std::move(baseline), plan));
+  return rows;
+}
+
+AblationTable ModelTable(const opt::JumpTask& task, const std::vector<ModelRow>& rows) {
+  AblationTable t = NewTable("model", task,
+                             {"planner", "plan", "target yaw (deg)", "plan's final yaw (deg)",
+                              "closed loop: yaw at touchdown (deg)", "yaw error at touchdown (deg)",
+                              "final yaw (deg)", "final yaw error (deg)", "COM error (m)",
+                              "peak plan τ (N·m)", "early lift-off (knots, max mm)", "result"});
+  for (const ModelRow& r : rows) {
+    const JumpOutcome& o = r.outcome;
+    const std::string none = "-";
+    const std::string lift_off =
+        std::to_string(r.early_lift_off_knots) + ", " + Fixed(r.max_lift_off_deficit_m * 1e3, 0);
+    t.rows.push_back({r.planner, r.planned ? "ok" : ShortStatus(r.status),
+                      Fixed(r.target_yaw_deg, 1), r.planned ? Fixed(r.plan_final_yaw_deg, 1) : none,
+                      r.simulated ? Fixed(r.touchdown_yaw_deg, 1) : none,
+                      r.simulated ? Fixed(r.touchdown_yaw_error_deg, 1) : none,
+                      r.simulated ? Fixed(r.closed_loop_final_yaw_deg, 1) : none,
+                      r.simulated ? Fixed(o.final_yaw_error_deg, 1) : none,
+                      r.simulated ? Fixed(o.final_position_error_m, 3) : none,
+                      r.planned ? Fixed(r.torque.peak_nm, 1) : none,
+                      r.planned && r.kinematics_baseline ? lift_off : none,
+                      r.simulated ? Verdict(o) : "not run (no plan)"});
+    ordered_json j;
+    j["planner"] = r.planner;
+    j["status"] = r.status;
+    j["planned"] = r.planned;
+    j["target_yaw_deg"] = r.target_yaw_deg;
+    j["plan_final_yaw_deg"] = r.plan_final_yaw_deg;
+    j["peak_plan_torque_nm"] = r.torque.peak_nm;
+    j["plan_torque_saturated_s"] = r.torque.saturated_s;
+    j["kinematics_baseline"] = r.kinematics_baseline;
+    j["early_lift_off_knots"] = r.early_lift_off_knots;
+    j["max_lift_off_deficit_m"] = r.max_lift_off_deficit_m;
+    j["touchdown_yaw_deg"] = r.touchdown_yaw_deg;
+    j["touchdown_yaw_error_deg"] = r.touchdown_yaw_error_deg;
+    j["closed_loop_final_yaw_deg"] = r.closed_loop_final_yaw_deg;
+    j["closed_loop"] = r.simulated ? JumpOutcomeToJson(o) : ordered_json();
+    t.json["rows"].push_back(j);
+  }
+  t.notes =
+      "The same SRB plan into both planners; the baseline (SrbKinematicsPlanner in place of "
+      "FullBodyPlanner) keeps the stance feet on their contact points by leg inverse kinematics, "
+      "moves the flight legs to the landing posture, and takes τ = −Jᵀ Rᵀ f from the SRB forces "
+      "(no torque optimization, the legs' inertia neglected). Yaw: world-z heading of the trunk. "
+      "At touchdown (the detector's switch) it is the turn the jump delivered; the final heading "
+      "(touchdown + 1 s) is the landing QP's, which servoes the heading to the target with the "
+      "feet down. Early lift-off: the baseline's stance knots in the last 50 ms of push-off whose "
+      "foot its leg could not reach at full extension, and the largest shortfall.";
   t.json["notes"] = t.notes;
   return t;
 }

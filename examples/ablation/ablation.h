@@ -166,8 +166,41 @@ std::vector<PlantRow> PlantAblation(const opt::JumpTask& task, const opt::SrbPla
                                     const AblationOptions& options);
 AblationTable PlantTable(const opt::JumpTask& task, const std::vector<PlantRow>& rows);
 
-/// The ablation of the paper's ref. [9] baseline (SRB + full-body kinematics planner), listed as
-/// not implemented.
-AblationTable ModelTableNotImplemented(const opt::JumpTask& task);
+// ---------------------------------------------------------------------------------------------
+// model: FullBodyPlanner vs SrbKinematicsPlanner (paper §IV-B, Fig. 3: SRB + full-body
+// kinematics, ref. [9], against full-body TO).
+
+struct ModelRow {
+  std::string planner;
+  bool kinematics_baseline = false;  ///< the SrbKinematicsPlanner's row (else the full-body's)
+  std::string status;                ///< "ok", or why the planner gave no plan (its error message)
+  bool planned = false;
+  double target_yaw_deg = 0.0;      ///< the task's landing heading (world z)
+  double plan_final_yaw_deg = 0.0;  ///< the plan's last knot's base heading
+  TorqueSaturation torque;          ///< over all joints of the plan (0.99 · limit)
+  bool simulated = false;
+  JumpOutcome outcome;                     ///< the closed loop (final_yaw_error_deg, ...)
+  double touchdown_yaw_deg = 0.0;          ///< closed loop: heading at the detector's touchdown
+  double closed_loop_final_yaw_deg = 0.0;  ///< closed loop: heading at the end (touchdown + 1 s)
+  /// |touchdown_yaw_deg − target_yaw_deg| (wrapped): the heading the jump itself delivered,
+  /// before the landing QP (which servoes the heading with the feet down) corrects it.
+  double touchdown_yaw_error_deg = 0.0;
+  /// The baseline's push-off: stance knots its legs could not reach (see SrbKinematicsReport).
+  int early_lift_off_knots = 0;
+  double max_lift_off_deficit_m = 0.0;
+};
+
+/// The closed loop of the standard full-body plan `joint_plan_full_body` (made by the
+/// FullBodyPlanner on `srb`), and of the SrbKinematicsPlanner's plan on the same SRB plan: the
+/// pipeline with the full-body planner swapped for the baseline (its options from the pipeline's
+/// FullBodyPlannerOptions, SrbKinematicsPlannerOptions::FromFullBody), its `joint_plan` evaluated,
+/// then run like the first (SimulateJump). Headings are world-z yaw in (−180, 180] deg. A
+/// baseline that cannot plan (a stance foot out of reach, a joint too fast) is a row with its
+/// message, not an exception. Throws what SimulateJump throws, and std::invalid_argument (from
+/// the block) when the SRB plan does not fit the task or the model.
+std::vector<ModelRow> ModelAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
+                                    const opt::JointPlan& joint_plan_full_body,
+                                    const AblationOptions& options);
+AblationTable ModelTable(const opt::JumpTask& task, const std::vector<ModelRow>& rows);
 
 }  // namespace caper::ablation

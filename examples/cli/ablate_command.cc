@@ -62,8 +62,6 @@ int Ablate(const AblateArguments& a) {
   if (a.kind == "solver") {
     table = ablation::SolverTable(task, args.knot_scale,
                                   ablation::SolverAblation(task, args.knot_scale));
-  } else if (a.kind == "model") {
-    table = ablation::ModelTableNotImplemented(task);
   } else if (a.kind == "timing") {
     // Only the optimal timings are needed up front: the optimal row's full-body solve is one of
     // the ablation's rows (a failure there is reported in the table, not an exit).
@@ -92,6 +90,9 @@ int Ablate(const AblateArguments& a) {
     if (a.kind == "landing") {
       table = ablation::LandingTable(
           task, ablation::LandingAblation(task, plans.srb, plans.joint_plan, options));
+    } else if (a.kind == "model") {
+      table = ablation::ModelTable(
+          task, ablation::ModelAblation(task, plans.srb, plans.joint_plan, options));
     } else if (a.kind == "integrator") {
       table = ablation::IntegratorTable(
           task, ablation::IntegratorAblation(task, plans.srb, plans.joint_plan, options));

@@ -2,8 +2,10 @@
 // (test/data/forward_hop.yaml), each asserting the direction the physics implies: a too-short
 // flight gets no plan, a longer manual flight saturates the rear legs at least as long as the
 // optimal timings, the integrators agree on the hop's success, friction 1.0 still lands it, and
-// Ipopt and NLopt find the same SRB optimum. ctest runs each TEST in its own process, so the
-// expensive solves are shared inside one TEST.
+// Ipopt and NLopt find the same SRB optimum; and on the small spin hop (test/data/spin_hop.yaml)
+// the SRB + kinematics baseline (SrbKinematicsPlanner, paper Fig. 3) turns less of the way than the
+// full-body plan in closed loop. ctest runs each TEST in its own process, so the expensive solves
+// are shared inside one TEST.
 
 #include "examples/ablation/ablation.h"
 
@@ -17,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "examples/ablation/manual_timing_planner.h"
+#include "examples/ablation/srb_kinematics_planner.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
 #include "systems/planners/full_body_planner.h"
@@ -151,6 +154,81 @@ TEST(AblationTest, SolverIpoptAndNloptAgreeOnAReducedHop) {
   }
 }
 
+// The paper's Fig. 3 on the small spin hop (45° of yaw in place): the same SRB plan through the
+// full-body planner and through the SRB + kinematics baseline, each in closed loop. The baseline's
+// plan ends at the SRB's heading, but without the legs' dynamics the robot turns less of the way
+// by touchdown than on the full-body plan (afterwards the landing QP servoes the heading with the
+// feet down, so the heading 1 s later is reported, not compared). One full-body solve, two runs.
+TEST(AblationTest, ModelBaselineTurnsLessThanTheFullBodyPlanInClosedLoop) {
+  const opt::JumpTask spin =
+      opt::LoadTask(std::string(CAPER_SOURCE_DIR) + "/test/data/spin_hop.yaml");
+  const opt::SrbPlan srb = opt::SolveSrbTiming(spin);
+  ASSERT_TRUE(srb.ok()) << srb.report.backend_status;
+  const std::unique_ptr<MultibodyPlant> plant = MakeA1Plant();
+  const opt::FullBodyResult full_body = PlanFullBody(plant->model(), spin, srb);
+  ASSERT_TRUE(full_body.ok()) << full_body.solver.backend_status;
+  const AblationOptions options;
+  const std::vector<ModelRow> rows = ModelAblation(spin, srb, full_body.plan, options);
+  ASSERT_EQ(rows.size(), 2u);
+  const ModelRow &standard = rows[0], &baseline = rows[1];
+  ASSERT_TRUE(standard.simulated);
+  ASSERT_TRUE(baseline.planned) << baseline.status;
+  ASSERT_TRUE(baseline.simulated);
+  EXPECT_NEAR(standard.target_yaw_deg, 45.0, 1e-9);
+  EXPECT_GT(standard.outcome.touchdown_time_s, 0.0);
+  EXPECT_GT(baseline.outcome.touchdown_time_s, 0.0);
+  EXPECT_TRUE(standard.outcome.success) << standard.outcome.failure;
+  // The baseline's plan aims at the target heading; its shortfall is the closed loop's.
+  EXPECT_LT(std::abs(baseline.plan_final_yaw_deg - baseline.target_yaw_deg), 1.0);
+  EXPECT_GT(baseline.touchdown_yaw_error_deg,
+            std::abs(baseline.plan_final_yaw_deg - baseline.target_yaw_deg));
+  // Fig. 3's direction: the baseline falls short of the turn, by more than the full-body plan.
+  EXPECT_LT(baseline.touchdown_yaw_deg, baseline.target_yaw_deg);
+  EXPECT_GT(baseline.touchdown_yaw_error_deg, standard.touchdown_yaw_error_deg);
+  EXPECT_FALSE(standard.kinematics_baseline);
+  EXPECT_TRUE(baseline.kinematics_baseline);
+  EXPECT_LE(baseline.max_lift_off_deficit_m, 0.1);
+
+  const AblationTable table = ModelTable(spin, rows);
+  ASSERT_EQ(table.rows.size(), 2u);
+  for (const auto& row : table.rows) EXPECT_EQ(row.size(), table.columns.size());
+  EXPECT_EQ(table.json["rows"].size(), 2u);
+  EXPECT_DOUBLE_EQ(table.json["rows"][1]["touchdown_yaw_error_deg"].get<double>(),
+                   baseline.touchdown_yaw_error_deg);
+  const std::string md = ToMarkdown(table);
+  std::cout << md;
+  EXPECT_NE(md.find("| SRB + full-body kinematics (ref. [9]) | ok |"), std::string::npos) << md;
+}
+
+// `caper ablate model` on the spin hop, coarse (full-body dt 20 ms, half the SRB knots, about
+// 10 s): the table of both planners, as Markdown and JSON.
+TEST(AblationTest, CliModelWritesBothPlannersRows) {
+  using caper::testing::RunCaper;
+  const fs::path out = caper::testing::FreshTempDir("ablate_model_cli");
+  const std::string spin = std::string(CAPER_SOURCE_DIR) + "/test/data/spin_hop.yaml";
+  const auto r =
+      RunCaper("ablate model " + spin + " --dt 0.02 --knot-scale 0.5 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("### model: spin_hop"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| SRB + full-body kinematics (ref. [9]) |"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("not implemented"), std::string::npos) << r.out;
+  const std::string md = caper::testing::ReadFileText(out / "ablation.md");
+  EXPECT_NE(md.find("| full-body TO (standard) |"), std::string::npos) << md;
+  const nlohmann::json j =
+      nlohmann::json::parse(caper::testing::ReadFileText(out / "ablation.json"));
+  EXPECT_EQ(j["ablation"], "model");
+  EXPECT_EQ(j["task"], "spin_hop");
+  EXPECT_EQ(j["dt_s"], 0.02);
+  ASSERT_EQ(j["rows"].size(), 2u);
+  for (const auto& row : j["rows"]) {
+    EXPECT_TRUE(row["planned"].get<bool>()) << row["status"];
+    EXPECT_TRUE(row.contains("touchdown_yaw_error_deg"));
+    EXPECT_TRUE(row["closed_loop"].contains("final_yaw_error_deg")) << row;
+  }
+  EXPECT_EQ(j["rows"][1]["planner"], "SRB + full-body kinematics (ref. [9])");
+  EXPECT_TRUE(fs::exists(out / "plan" / "joint_plan.json"));  // the standard plan, cached
+}
+
 TEST(AblationTest, CliWritesTheTableAndRejectsBadInput) {
   using caper::testing::RunCaper;
   const fs::path out = caper::testing::FreshTempDir("ablate_cli");
@@ -163,10 +241,6 @@ TEST(AblationTest, CliWritesTheTableAndRejectsBadInput) {
       nlohmann::json::parse(caper::testing::ReadFileText(out / "ablation.json"));
   EXPECT_EQ(j["ablation"], "solver");
   EXPECT_EQ(j["rows"].size(), 2u);
-
-  const auto model = RunCaper("ablate model " + hop + " --out " + (out / "model").string());
-  EXPECT_EQ(model.code, 0) << model.err;
-  EXPECT_NE(model.out.find("not implemented"), std::string::npos);
 
   for (const std::string& bad :
        std::vector<std::string>{"ablate bogus", "ablate solver no_such_task",
