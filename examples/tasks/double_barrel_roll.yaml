@@ -20,7 +20,10 @@ platforms:
   - {name: box, center: [0.0, 0.15, 0.45], size: [1.0, 0.7, 0.9]}
 schedule:
   - {name: four_legs, feet: [FR, FL, RR, RL], knots: 26, duration: [0.3, 0.8], initial: 0.5}
-  - {name: right_legs, feet: [FR, RR], knots: 17, duration: [0.15, 0.5], initial: 0.3}
+  # Two-leg phases at most 0.4 s: the trunk's rotation about the line through the two
+  # stance feet is unactuated there, so the closed loop drifts from the plan the longer it lasts
+  # (the barrel roll at 0.5 s lagged and fell; RESULTS.md).
+  - {name: right_legs, feet: [FR, RR], knots: 17, duration: [0.15, 0.4], initial: 0.3}
   - {name: flight, feet: [], knots: 28, duration: [0.3, 0.9], initial: 0.55}
 total_time: [0.9, 2.2]
 friction: 0.6

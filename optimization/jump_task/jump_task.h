@@ -26,10 +26,15 @@ struct ContactPhase {
 };
 
 /// The weights of the SRB cost (2): ε_Ω Ωᵀ Ω + ε_f fᵀ f + ε_R e_Rᵀ e_R per knot (ε_R, ε_Ω >> ε_f).
+/// ε_Ω = 1 made Σ Ω_k² ~10³ times the force term; it falls as the flight lengthens, so every
+/// flip's phases went to their upper bounds (barrel roll 0.8/0.5/0.7 s). At 0.01 the effort term,
+/// the one the timings are meant to minimize (§II-B), weighs in and the flips' timings come out
+/// inside their bounds (barrel roll 0.56/0.40/0.46 s, its two-leg phase at its bound; the double
+/// barrel roll's flight 0.56 s, the paper's 0.55 s).
 struct SrbWeights {
-  double angular_velocity = 1.0;  // ε_Ω
-  double force = 1e-4;            // ε_f
-  double rotation = 10.0;         // ε_R
+  double angular_velocity = 0.01;  // ε_Ω
+  double force = 1e-4;             // ε_f
+  double rotation = 10.0;          // ε_R
 };
 
 /// The kinematic box of eq. (2c) for one foot: in the body frame, relative to the COM, the foot
@@ -48,7 +53,9 @@ struct FullBodySettings {
   double weight_torque = 1e-3;             // ε_τ
   double weight_terminal = 10.0;           // ε_N
   double min_normal_force = 5.0;           // F_min (N)
-  bool joint_friction = false;             // model the joints' Coulomb friction in (4)
+  // The joints' viscous and Coulomb friction (the URDF's) in (4), as the plant has them: the
+  // barrel roll's closed loop landed 0.09 m off the target without it, 0.06 m with it.
+  bool joint_friction = true;
 };
 
 /// A jump as data: where the robot starts and lands, the terrain, the contact schedule and the
@@ -74,8 +81,8 @@ struct JumpTask {
   double min_total_time = 0.0;  // T_min of (2g) (s)
   double max_total_time = 0.0;  // T_max of (2g) (s)
 
-  double friction = 0.6;           // μ
-  double min_normal_force = 5.0;   // on a stance foot (N)
+  double friction = 0.6;          // μ
+  double min_normal_force = 5.0;  // on a stance foot (N)
   double max_normal_force = 250.0;
   double min_body_clearance = 0.1;  // COM height above the terrain below it, at every knot (m)
   double min_foot_clearance = 0.0;  // swing-foot height above the terrain (m)
