@@ -1,6 +1,9 @@
-# Lateral jump down: 0.3 m to the left (+y) off a box (paper §IV-A, Table II "lateral jump down").
-# The paper does not give the box: we chose 0.2 m high, its left edge at y = 0.15 m, so that the
-# start feet (y = +-0.13) stand on it and the landing feet (y = 0.17 .. 0.43) are on the ground.
+# Lateral jump down: 0.4 m to the left (+y) off a box (paper §IV-A, Table II "lateral jump down").
+# The paper gives neither the box nor the distance: we chose 0.2 m high, its left edge at
+# y = 0.15 m, so that the start feet (y = +-0.13) stand on it and the landing feet
+# (y = 0.27 .. 0.53) are on the ground. At 0.3 m the near landing feet came down 2 cm from the
+# edge while moving sideways at 0.8 m/s with the legs fixed in the landing pose over the last a
+# knots: they had to pass through the box's corner, and the full-body problem was infeasible.
 # Schedule (§IV-A): four legs, then flight. Paper's optimal timings: 0.52 s, 0.35 s.
 # Positions are of the whole-body COM (m), world frame, z up; the COM stands 0.27 m above the
 # surface under the feet at the start and at landing. Rotations are unwrapped rotation vectors in
@@ -8,11 +11,11 @@
 # the duration bounds leave the optimizer room around them, and the initial guesses are round
 # numbers, not the paper's answers.
 name: lateral_jump_down
-description: "0.3 m sideways (to the left) off a 0.2 m box; four legs, flight"
+description: "0.4 m sideways (to the left) off a 0.2 m box; four legs, flight"
 robot: a1
 feet: [FR, FL, RR, RL]
 start: {position: [0.0, 0.0, 0.47]}
-target: {position: [0.0, 0.3, 0.27]}
+target: {position: [0.0, 0.4, 0.27]}
 platforms:
   - {name: box, center: [0.0, -0.175, 0.1], size: [1.0, 0.65, 0.2]}
 schedule:

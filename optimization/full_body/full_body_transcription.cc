@@ -38,19 +38,6 @@ using A1Geometry = LinkGeometry<kGeometryPoints, kGeometryPairs, kGeometryTrunk>
   throw std::invalid_argument("full-body transcription: " + what);
 }
 
-// The terrain height under (x, y): the ground (0) or the top of a platform whose footprint,
-// grown by `margin`, contains the point.
-double TerrainHeightUnder(const JumpTask& task, double x, double y, double margin) {
-  double h = 0.0;
-  for (const Platform& p : task.platforms) {
-    if (std::abs(x - p.center.x()) <= 0.5 * p.size.x() + margin &&
-        std::abs(y - p.center.y()) <= 0.5 * p.size.y() + margin) {
-      h = std::max(h, p.top());
-    }
-  }
-  return h;
-}
-
 }  // namespace
 
 FullBodyTranscription::FullBodyTranscription(const multibody::Model& model, const JumpTask& task,
@@ -424,24 +411,22 @@ void FullBodyTranscription::AddGeometry() {
   }
   for (int f = 0; f < 4; ++f) geometry.trunk_points[f] = foot_point[f];
 
-  // Bounds per knot: clearance rows from the terrain under each point at the initial guess.
+  for (const Platform& platform : task_.platforms) {
+    geometry.platforms.push_back({platform.center.x(), platform.center.y(), 0.5 * platform.size.x(),
+                                  0.5 * platform.size.y(), platform.top()});
+  }
+
+  // Bounds per knot: each point at least the margin above the terrain under it.
   const int n = num_knots();
-  const Eigen::VectorXd x0 = program_.InitialValues();
-  multibody::Data work(model_);
   Eigen::VectorXd lower(A1Geometry::kOutputSize * n), upper(A1Geometry::kOutputSize * n);
   upper.setConstant(kInf);
   Eigen::MatrixXi inputs(18, n);
   for (int k = 0; k < n; ++k) {
     geometry.knots.push_back(k);
     for (int r = 0; r < 18; ++r) inputs(r, k) = q_index(k) + r;
-    multibody::ForwardKinematics(model_, work, Configuration(x0, k));
     const int row = A1Geometry::kOutputSize * k;
-    for (int i = 0; i < kGeometryPoints; ++i) {
-      const Eigen::Vector3d w = work.oMi[points[i].body].ActPoint(points[i].point);
-      lower[row + i] = options_.clearance ? TerrainHeightUnder(task_, w.x(), w.y(), 0.05) +
-                                                options_.clearance_margin
-                                          : -kInf;
-    }
+    lower.segment(row, kGeometryPoints)
+        .setConstant(options_.clearance ? options_.clearance_margin : -kInf);
     for (int f = 0; f < 4; ++f) {
       // Stance feet sit on the terrain (held by fb_stance_feet); so does any foot at knot 0.
       if (InStance(k, f) || InStance(k - 1, f) || k == 0) lower[row + foot_point[f]] = -kInf;

@@ -1,10 +1,15 @@
 #pragma once
 
 // The geometric constraints of §II-C at one knot, from the model's collision shapes:
-// (ii) clearance: the height (world z) of every collision point, minus its radius: each knee and
-//      foot sphere centre and the eight corners of the trunk box (a box's lowest point is a
-//      corner). The transcription bounds each row below by the terrain height under the point plus
-//      a margin (rows of feet in stance are left free: those feet are held on the terrain).
+// (ii) clearance: the height of every collision point above the terrain under it, minus its
+//      radius: each knee and foot sphere centre and the eight corners of the trunk box (a box's
+//      lowest point is a corner). The terrain is the ground plus each platform's top times a
+//      smooth step over its footprint, σ((h_x + g − |x − c_x|)/w)·σ((h_y + g − |y − c_y|)/w)
+//      (σ the logistic function, w = edge_width, g = edge_growth = 5w: the step is 0.993 of the
+//      top at the true edge, 0.7 % of it 10w beyond and < 1e-4 from 15w on), so the row follows the
+//      point across an edge. (A height bound fixed from the initial guess let the lateral jump down's front foot
+//      cut the box's corner once the solution lagged the guess.) The transcription bounds each
+//      row below by a margin (rows of feet in stance are left free: they are held on the terrain).
 // (i) self-collision: squared distances between the knee and foot spheres of neighbouring legs
 //      (left/right and front/rear pairs), bounded below by (r_1 + r_2 + margin)²; and each foot
 //      sphere outside the trunk, as Σ_i (p_i / a_i)⁸ ≥ 1 in the trunk frame with semi-axes
@@ -30,6 +35,33 @@ struct BodyPoint {
   double radius = 0.0;
 };
 
+/// A platform's footprint for the clearance rows: centre, half extents (m) and top height (m).
+struct PlatformFootprint {
+  double center_x = 0.0, center_y = 0.0;
+  double half_x = 0.0, half_y = 0.0;
+  double top = 0.0;
+};
+
+/// The smooth terrain height of (ii) at (x, y).
+template <class T>
+T SmoothTerrainHeight(const std::vector<PlatformFootprint>& platforms, double edge_width,
+                      double edge_growth, const T& x, const T& y) {
+  using std::exp;
+  using std::sqrt;
+  auto step = [&](const T& distance_inside) {
+    return 1.0 / (1.0 + exp(-distance_inside / edge_width));
+  };
+  // |·| smoothed (1 mm) so that the row is differentiable at a footprint's centre line too.
+  auto abs = [](const T& u) { return sqrt(u * u + 1e-6); };
+  T h(0);
+  for (const PlatformFootprint& p : platforms) {
+    const T inside_x = (p.half_x + edge_growth) - abs(x - p.center_x);
+    const T inside_y = (p.half_y + edge_growth) - abs(y - p.center_y);
+    h += p.top * step(inside_x) * step(inside_y);
+  }
+  return h;
+}
+
 template <int kPoints, int kPairs, int kTrunkPoints>
 struct LinkGeometry {
   static constexpr int kInputSize = kFbKnotSize;
@@ -43,6 +75,9 @@ struct LinkGeometry {
   int trunk_body = 1;
   Eigen::Vector3d trunk_center = Eigen::Vector3d::Zero();     // in the trunk body frame
   Eigen::Vector3d trunk_semi_axes = Eigen::Vector3d::Ones();  // a_i (grown box, see above)
+  std::vector<PlatformFootprint> platforms;                   // empty: flat ground
+  double edge_width = 0.005;                                  // w (m)
+  double edge_growth = 0.025;                                 // g (m)
 
   template <class T>
   void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
@@ -55,7 +90,8 @@ struct LinkGeometry {
     std::array<Eigen::Matrix<T, 3, 1>, kPoints> world;
     for (int i = 0; i < kPoints; ++i) {
       world[i] = work.oMi[points[i].body].ActPoint(points[i].point.template cast<T>());
-      y[i] = world[i].z() - T(points[i].radius);
+      y[i] = world[i].z() - T(points[i].radius) -
+             SmoothTerrainHeight(platforms, edge_width, edge_growth, world[i].x(), world[i].y());
     }
     for (int i = 0; i < kPairs; ++i) {
       y[kPoints + i] = (world[pairs[i][0]] - world[pairs[i][1]]).squaredNorm();

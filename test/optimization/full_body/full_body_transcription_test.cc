@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "models/a1/a1_parameters.h"
+#include "optimization/full_body/link_geometry.h"
 #include "optimization/nlp/derivative_checker.h"
 #include "test/optimization/full_body/full_body_test_references.h"
 
@@ -58,6 +59,33 @@ TEST(FullBodyTranscriptionTest, DerivativesOfEveryBlockMatchFiniteDifferences) {
   // geometry, two costs, the program).
   EXPECT_GE(report.entries.size(), 10u);
   EXPECT_TRUE(report.Passed(1e-5)) << report.ToString();
+}
+
+TEST(FullBodyTranscriptionTest, DerivativesOfTheClearanceRowsMatchAcrossAPlatformEdge) {
+  const multibody::Model model = A1Model();
+  JumpTask task = HopTask(2);
+  // A box whose edge (x = 0.1 m) runs between the front and rear legs: the knees and feet cross
+  // the step of the smooth terrain there.
+  task.platforms.push_back(
+      {"box", Eigen::Vector3d(0.3, 0.0, 0.05), Eigen::Vector3d(0.4, 1.0, 0.1)});
+  FullBodyTranscription t(model, task, HopReference(model, 0.08, 0.08), ReducedOptions());
+  const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
+  const DerivativeCheckReport report = DerivativeChecker(1e-6).Check(t.program(), x);
+  EXPECT_TRUE(report.Passed(1e-5)) << report.ToString();
+}
+
+TEST(FullBodyTranscriptionTest, SmoothTerrainIsTheBoxTopInsideAndTheGroundBeyondItsEdge) {
+  const std::vector<PlatformFootprint> box = {{0.0, 0.0, 0.5, 0.3, 0.4}};
+  const double w = 0.005, g = 0.025;
+  auto h = [&](double x, double y) { return SmoothTerrainHeight(box, w, g, x, y); };
+  EXPECT_NEAR(h(0.0, 0.0), 0.4, 1e-9);
+  EXPECT_NEAR(h(0.2, -0.1), 0.4, 1e-9);
+  EXPECT_GE(h(0.5, 0.0), 0.99 * 0.4);  // at the true edge: conservative
+  EXPECT_GE(h(0.0, -0.3), 0.99 * 0.4);
+  EXPECT_LE(h(0.5 + 15 * w, 0.0), 1e-4 * 0.4 + 1e-12);  // 7.5 cm beyond: the ground
+  EXPECT_LE(h(0.0, 0.3 + 15 * w), 1e-4 * 0.4 + 1e-12);
+  EXPECT_LT(h(0.52, 0.0), h(0.51, 0.0));  // falls monotonically across the edge
+  EXPECT_EQ(SmoothTerrainHeight(std::vector<PlatformFootprint>{}, w, g, 0.1, 0.2), 0.0);
 }
 
 TEST(FullBodyTranscriptionTest, InvalidInputsThrow) {
