@@ -25,9 +25,13 @@ struct JumpPipelineOptions {
   /// Cartesian PD of the jumping controller (§III), per base-frame axis, every leg; 1 kHz.
   Eigen::Vector3d cartesian_kp{400.0, 400.0, 400.0};  // N/m
   Eigen::Vector3d cartesian_kd{8.0, 8.0, 8.0};        // N·s/m
-  /// Joint PD of eq. (6), every joint; 10 kHz.
-  double joint_kp = 20.0;          // N·m/rad
-  double joint_kd = 0.8;           // N·m·s/rad
+  /// Joint PD of eq. (6), every joint; 10 kHz. Stiff, because in a two-leg push the trunk's
+  /// rotation about the line through the stance feet follows the joints only as closely as they
+  /// track: with (20, 0.8) the barrel roll lagged 13° at lift-off, the tilted leg forces pushed the
+  /// body the wrong way and it came down on its side; with (300, 3) it lands (measured, RESULTS;
+  /// (200, 2) touched a knee down on landing, (400, 4) landed 0.12 m off).
+  double joint_kp = 300.0;         // N·m/rad
+  double joint_kd = 3.0;           // N·m·s/rad
   double contact_threshold = 8.0;  // N: the detector's normal-force threshold
   /// The landing QP. Its setpoint is the task's target and it holds the touchdown position; its
   /// horizontal position gains are softer than the drop test's (60, 14): with those the lateral
