@@ -10,8 +10,8 @@
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/center_of_mass.h"
 #include "models/multibody/configuration.h"
+#include "models/multibody/leg_inverse_kinematics.h"
 #include "systems/controllers/leg_kinematics.h"
-#include "systems/planners/leg_inverse_kinematics.h"
 
 namespace caper::ablation {
 namespace {
@@ -91,6 +91,8 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
   }
   const std::vector<std::string> joint_names =
       JointVectorNames(model, legs.layout().joint_velocity_offset, nj);
+  std::vector<int> foot_frames;
+  for (int f = 0; f < num_feet; ++f) foot_frames.push_back(model.FrameIndex(legs.foot_frame(f)));
 
   // The landing posture q_N^d (as the full-body problem's).
   Eigen::VectorXd final_joints;
@@ -157,7 +159,7 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
   // Per foot: the knot it last stood on and its joint angles there (-1: not yet lifted off).
   std::vector<int> lift_knot(num_feet, -1);
   std::vector<Eigen::Vector3d> lift_angles(num_feet, Eigen::Vector3d::Zero());
-  const LegIkOptions ik;
+  const multibody::LegIkOptions ik;
   // Per foot: the first knot it is not in stance (its lift-off), and the push-off window.
   std::vector<int> lift_off_ahead(num_feet, n - 1);
   for (int f = 0; f < num_feet; ++f) {
@@ -191,7 +193,7 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
     }
     // Base and stance legs: the COM on the SRB's, the stance feet on their contact points.
     Eigen::Vector3d base = s.position;
-    std::vector<LegIkResult> reach(num_feet);
+    std::vector<multibody::LegIkResult> reach(num_feet);
     for (int pass = 0; pass < 3; ++pass) {
       q_local = q;
       q_local.head<7>() << 0, 0, 0, 0, 0, 0, 1;
@@ -199,10 +201,12 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
       base = s.position - rotation * com_in_base;
       for (int f = 0; f < num_feet; ++f) {
         if (!in_stance(k, f)) continue;
-        const Eigen::Vector3d target =
-            rotation.transpose() * (s.foot_positions.col(f) - base) - legs.hip_position(f);
-        reach[f] = SolveLegInverseKinematics(legs, f, target, &q, ik);
+        // The base at the identity (q_local): the target is the contact point in the base frame.
+        const Eigen::Vector3d target = rotation.transpose() * (s.foot_positions.col(f) - base);
+        reach[f] =
+            multibody::SolveLegInverseKinematics(model, data, foot_frames[f], target, &q_local, ik);
       }
+      q.tail(nj) = q_local.tail(nj);
     }
     for (int f = 0; f < num_feet; ++f) {
       if (!in_stance(k, f) || reach[f].error <= options.reach_tolerance) continue;

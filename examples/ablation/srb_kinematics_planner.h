@@ -78,9 +78,9 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
 ///   whole-body COM in the base frame at the knot's joint angles (so the robot's COM is the
 ///   SRB's; three fixed-point passes with the stance IK);
 /// - stance legs (the SRB plan's contact schedule, by interval as in the full-body problem): the
-///   joint angles by the leg's inverse kinematics (SolveLegInverseKinematics, Newton from the
-///   previous knot, clamped to the joint position limits) so that the foot stays at its SRB
-///   contact point: p_f = R_kᵀ(p_contact − p_base,k) − p_hip;
+///   joint angles by the leg's inverse kinematics (multibody::SolveLegInverseKinematics, Newton
+///   from the previous knot, clamped to the joint position limits) so that the foot stays at its
+///   SRB contact point: p_f = R_kᵀ(p_contact − p_base,k) − p_hip;
 /// - flight legs: from their angles at the last stance knot to the landing posture q_N^d (the
 ///   task's final_joint_angles, else the A1 standing pose) along a smoothstep 3u² − 2u³ that
 ///   reaches it at the posing time T_posing = (N − a) dt, then held;

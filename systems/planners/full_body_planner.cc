@@ -6,9 +6,9 @@
 
 #include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
+#include "models/multibody/leg_inverse_kinematics.h"
 #include "optimization/full_body/full_body_reference.h"
 #include "systems/controllers/leg_kinematics.h"
-#include "systems/planners/leg_inverse_kinematics.h"
 
 namespace caper {
 
@@ -51,13 +51,19 @@ void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerO
   std::vector<Eigen::Vector3d> posture(legs.num_feet());
   for (int f = 0; f < legs.num_feet(); ++f) posture[f] = legs.foot_position(f);
   const double ramp_knots = std::max(1.0, 0.5 * (n - first));
+  std::vector<int> foot_frames;
+  for (const std::string& name : options.foot_frames) foot_frames.push_back(model.FrameIndex(name));
+  multibody::Data data(model);
   Eigen::VectorXd q = q_end;
   for (int k = first; k < n; ++k) {
     const double s = std::min(1.0, (k - first + 1) / ramp_knots);
     q = plan->q.col(k);
+    // The base at the identity: the targets are hip + p_f in the base frame.
+    q.head<7>() << 0, 0, 0, 0, 0, 0, 1;
     for (int f = 0; f < legs.num_feet(); ++f) {
       // Newton on the leg's 3 joints from the posture (a few steps: the move is centimetres).
-      SolveLegInverseKinematics(legs, f, posture[f] + s * extension, &q);
+      multibody::SolveLegInverseKinematics(model, data, foot_frames[f],
+                                           legs.hip_position(f) + posture[f] + s * extension, &q);
     }
     legs.Update(q);
     plan->q.col(k).tail(plan->num_joints()) = q.tail(plan->num_joints());

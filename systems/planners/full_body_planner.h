@@ -35,9 +35,9 @@ opt::FullBodyResult PlanFullBody(const multibody::Model& model, const opt::JumpT
 /// Remark 4 on a solved plan (see FullBodyPlannerOptions): from the start of the pre-landing
 /// segment (posing_time) the foot references move, ramping in over half the segment, to the
 /// landing posture's foot positions plus the extension, and the joint references follow by the
-/// legs' inverse kinematics (SolveLegInverseKinematics: Newton on each 3-joint leg, clamped to
-/// the joint limits). Joint velocity references stay zero there. Does nothing if the extension is
-/// zero. Throws std::invalid_argument if the plan's feet are not the model's legs.
+/// legs' inverse kinematics (multibody::SolveLegInverseKinematics: Newton on each 3-joint leg,
+/// clamped to the joint limits). Joint velocity references stay zero there. Does nothing if the
+/// extension is zero. Throws std::invalid_argument if the plan's feet are not the model's legs.
 void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerOptions& options,
                            opt::JointPlan* plan);
 
