@@ -32,6 +32,7 @@ FullBodyReference FullBodyReference::FromSrbPlan(const SrbPlan& plan, double foo
   ref.rotation = plan.rotation;
   ref.contact_points = plan.foot_positions.front();
   ref.contact_points.row(2).array() -= foot_radius;
+  ref.forces = plan.forces;
   return ref;
 }
 
@@ -52,6 +53,15 @@ void FullBodyReference::Sample(double t, Eigen::Vector3d& com_out,
   const Eigen::Vector3d step =
       math::Log(Eigen::Matrix3d(rotation[i].transpose() * rotation[i + 1]));
   rotation_out = rotation[i] * math::Exp(Eigen::Vector3d(s * step));
+}
+
+const Eigen::Matrix3Xd& FullBodyReference::SampleForces(double t) const {
+  if (forces.empty()) throw std::logic_error("FullBodyReference: no foot forces");
+  if (times.empty()) throw std::logic_error("FullBodyReference: no samples");
+  const auto it = std::upper_bound(times.begin(), times.end(), t);
+  const int i =
+      std::clamp(static_cast<int>(it - times.begin()) - 1, 0, static_cast<int>(forces.size()) - 1);
+  return forces[i];
 }
 
 void FullBodyReference::Validate() const {
@@ -78,6 +88,16 @@ void FullBodyReference::Validate() const {
   }
   if (contact_points.cols() != static_cast<Eigen::Index>(feet.size())) {
     fail("contact_points needs one column per foot");
+  }
+  if (!forces.empty()) {
+    if (static_cast<Eigen::Index>(forces.size()) != n) {
+      fail("forces needs one entry per sample (or none)");
+    }
+    for (const Eigen::Matrix3Xd& f : forces) {
+      if (f.cols() != static_cast<Eigen::Index>(feet.size())) {
+        fail("forces needs one column per foot");
+      }
+    }
   }
 }
 
