@@ -4,7 +4,11 @@
 // Markdown table (RESULTS.md, "Full-body TO"). A plain timing program: each solve runs once.
 //
 //   bench_full_body [--dt SECONDS] [--cap SECONDS] [--max-iterations N] [--ipopt NAME=VALUE]
-//                   [--ipopt-int NAME=VALUE] [--ipopt-str NAME=VALUE] [--verbose] [TASK...]
+//                   [--ipopt-int NAME=VALUE] [--ipopt-str NAME=VALUE]
+//                   [--guess leg_ik|leg_ik_joints|final_joints] [--verbose] [TASK...]
+//
+// --guess: FullBodyOptions::initial_guess (leg_ik: kLegInverseKinematics, leg_ik_joints: the same
+// with initial_forces_from_reference off, final_joints: kFinalJoints; default: the options').
 
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +45,20 @@ int main(int argc, char** argv) {
       const std::string option = argv[++i];
       const size_t eq = option.find('=');
       options.solver.string_options[option.substr(0, eq)] = option.substr(eq + 1);
+    } else if (arg == "--guess" && i + 1 < argc) {
+      const std::string guess = argv[++i];
+      if (guess == "leg_ik") {
+        options.initial_guess = caper::opt::FullBodyInitialGuess::kLegInverseKinematics;
+      } else if (guess == "leg_ik_joints") {
+        options.initial_guess = caper::opt::FullBodyInitialGuess::kLegInverseKinematics;
+        options.initial_forces_from_reference = false;
+      } else if (guess == "final_joints") {
+        options.initial_guess = caper::opt::FullBodyInitialGuess::kFinalJoints;
+      } else {
+        std::fprintf(stderr,
+                     "bench_full_body: --guess must be leg_ik, leg_ik_joints or final_joints\n");
+        return 2;
+      }
     } else if (arg == "--verbose") {
       options.solver.print_level = 5;
     } else {

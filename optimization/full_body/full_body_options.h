@@ -4,6 +4,21 @@
 
 namespace caper::opt {
 
+/// How FullBodyTranscription builds Ipopt's starting point from the reference (both use only the
+/// reference: the paper's initial guess from the SRB solution).
+enum class FullBodyInitialGuess {
+  /// The base on the SRB pose with every joint at q_N^d at every knot, base velocities from the
+  /// reference's differences, joint velocities and torques 0, the stance forces sharing the
+  /// weight (vertical).
+  kFinalJoints,
+  /// The base on the SRB pose (COM on p_ref with the knot's joints), each stance leg by inverse
+  /// kinematics on its contact point, each flight leg from its last stance angles to q_N^d along a
+  /// smoothstep reaching it just before the pre-landing knots; velocities by finite differences
+  /// of those knots (base included); the stance forces from the reference's SRB forces and
+  /// τ = −J_legᵀ F (FullBodyOptions::initial_forces_from_reference; else as kFinalJoints).
+  kLegInverseKinematics,
+};
+
 /// Options of the full-body optimization (problem (5)); the weights, a, q_N^d and F_min come from
 /// the task's FullBodySettings.
 struct FullBodyOptions {
@@ -37,6 +52,14 @@ struct FullBodyOptions {
     s.int_options["acceptable_iter"] = 5;
     return s;
   }();
+  FullBodyInitialGuess initial_guess = FullBodyInitialGuess::kLegInverseKinematics;
+  /// With kLegInverseKinematics: the stance forces from the reference's SRB forces (when it has
+  /// them; in the friction pyramid and the normal-force bounds) and τ = −J_legᵀ F for the stance
+  /// legs, instead of the weight share and τ = 0. Measured (Ipopt iterations, CPU s on the loaded
+  /// 2-core machine) against kFinalJoints: lateral_jump 172 -> 154 (11.4 -> 10.3 s), forward_jump
+  /// 244 -> 290 (25.9 -> 30.9 s), spin_jump_90 477 -> 345 (76.6 -> 55.5 s), objectives within
+  /// 0.05 %; with the IK joints only (this off): 198, 218, 477 (15.1, 25.2, 79.3 s).
+  bool initial_forces_from_reference = true;
   bool voltage_envelope = false;        // the actuator's voltage band (a1::ActuatorModel)
   bool clearance = true;                // link clearance from the terrain
   bool self_collision = true;           // legs with each other and feet with the trunk

@@ -13,6 +13,7 @@
 #include "models/multibody/configuration.h"
 #include "models/multibody/jacobian.h"
 #include "models/multibody/kinematics.h"
+#include "models/multibody/leg_inverse_kinematics.h"
 #include "models/multibody/rnea.h"
 #include "optimization/full_body/com_position.h"
 #include "optimization/full_body/contact_force_limits.h"
@@ -131,6 +132,7 @@ void FullBodyTranscription::BuildSchedule(const FullBodyReference& reference) {
       Eigen::Vector3d p;
       Eigen::Matrix3d r;
       reference.Sample(t, p, r);
+      knot_times_.push_back(t);
       d.reference_com.push_back(p);
       d.reference_rotation.push_back(r);
       d.reference_quaternion.push_back(math::RotationToQuaternion(r));
@@ -204,12 +206,8 @@ void FullBodyTranscription::AddVariables(const FullBodyReference& reference) {
   v_lo.head(18).setZero();
   v_hi.head(18).setZero();
   v_init.head(18).setZero();
-  program_.AddVariableSet(VariableSet("fb_q", q_lo, q_hi, q_init.cwiseMax(q_lo).cwiseMin(q_hi)));
-  program_.AddVariableSet(VariableSet("fb_v", v_lo, v_hi, v_init.cwiseMax(v_lo).cwiseMin(v_hi)));
-
   const Eigen::VectorXd tau_max = model_.effort_limit.tail(12).replicate(num_intervals_, 1);
-  program_.AddVariableSet(
-      VariableSet("fb_tau", -tau_max, tau_max, Eigen::VectorXd::Zero(12 * num_intervals_)));
+  Eigen::VectorXd tau_init = Eigen::VectorXd::Zero(12 * num_intervals_);
 
   const double weight = model_.TotalMass() * -model_.gravity.z();
   const double f_min = std::max(task_.full_body.min_normal_force, task_.min_normal_force);
@@ -224,7 +222,127 @@ void FullBodyTranscription::AddVariables(const FullBodyReference& reference) {
       f_init.segment<3>(i) << 0.0, 0.0, std::clamp(share, f_min, task_.max_normal_force);
     }
   }
+  if (options_.initial_guess == FullBodyInitialGuess::kLegInverseKinematics) {
+    LegInverseKinematicsGuess(reference, q_init, v_init, tau_init, f_init);
+  }
+  program_.AddVariableSet(VariableSet("fb_q", q_lo, q_hi, q_init.cwiseMax(q_lo).cwiseMin(q_hi)));
+  program_.AddVariableSet(VariableSet("fb_v", v_lo, v_hi, v_init.cwiseMax(v_lo).cwiseMin(v_hi)));
+  program_.AddVariableSet(
+      VariableSet("fb_tau", -tau_max, tau_max, tau_init.cwiseMax(-tau_max).cwiseMin(tau_max)));
   program_.AddVariableSet(VariableSet("fb_force", f_lo, f_hi, f_init));
+}
+
+void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& reference,
+                                                      Eigen::VectorXd& q_init,
+                                                      Eigen::VectorXd& v_init,
+                                                      Eigen::VectorXd& tau_init,
+                                                      Eigen::VectorXd& f_init) const {
+  const FullBodyKnotData& d = *data_;
+  const int n = num_knots();
+  const int num_feet = static_cast<int>(foot_frames_.size());
+  const int first_posing = num_intervals_ - pre_landing_;
+  const a1::A1Parameters a1;
+  // A foot is held on its contact point at knot k if it pushes over interval k or k − 1 (as in
+  // AddStanceAndContact); after its last such knot it is in flight.
+  const auto held = [this](int k, int f) { return InStance(k, f) || InStance(k - 1, f); };
+  std::vector<int> last_held(num_feet, -1);
+  for (int f = 0; f < num_feet; ++f) {
+    for (int k = 0; k < n; ++k) {
+      if (held(k, f)) last_held[f] = k;
+    }
+  }
+  // Each foot's leg: the joints between the base and the foot (their q indices, hip first).
+  std::vector<std::vector<int>> leg_q(num_feet);
+  for (int f = 0; f < num_feet; ++f) {
+    for (const int j : model_.support[model_.frames[foot_frames_[f]].body]) {
+      if (model_.joint_type[j] != multibody::JointType::kFree) leg_q[f].push_back(model_.idx_q[j]);
+    }
+  }
+  const auto smoothstep = [](double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (3.0 - 2.0 * u);
+  };
+  multibody::Data work(model_);
+  std::vector<Eigen::VectorXd> q(n);
+  Eigen::VectorXd qk = multibody::Neutral(model_);
+  qk.tail(12) = d.final_joints;  // knot 0's Newton starts from the landing posture
+  for (int k = 0; k < n; ++k) {
+    // Flight legs: from the angles at the last held knot to q_N^d, reached the knot before the
+    // pre-landing ones (those are bounded to q_N^d at rest, so q_{N−a} − q_{N−a−1} = v_{N−a} dt =
+    // 0).
+    for (int f = 0; f < num_feet; ++f) {
+      if (k <= last_held[f]) continue;
+      const int from = std::max(last_held[f], 0);
+      const int span = first_posing - 1 - from;
+      const double u = span > 0 ? static_cast<double>(k - from) / span : 1.0;
+      for (const int iq : leg_q[f]) {
+        const double goal = d.final_joints[iq - 7];
+        const double start = last_held[f] >= 0 ? q[from][iq] : goal;
+        qk[iq] = start + smoothstep(u) * (goal - start);
+      }
+    }
+    // Base and stance legs: the base placed so that the whole-body COM is on p_ref, the held feet
+    // on their contact points; the two alternate (the legs carry a good part of the mass) until
+    // the COM moves by less than 1e-9 m.
+    Eigen::Vector3d base = qk.head<3>();
+    for (int pass = 0; pass < 20; ++pass) {
+      qk.head<7>() << 0, 0, 0, 0, 0, 0, 1;
+      const Eigen::Vector3d com_in_base = multibody::CenterOfMass(model_, work, qk);
+      const Eigen::Vector3d next = d.reference_com[k] - d.reference_rotation[k] * com_in_base;
+      const bool settled = pass > 0 && (next - base).norm() < 1e-9;
+      base = next;
+      qk.head<3>() = base;
+      qk.segment<4>(3) = d.reference_quaternion[k];
+      if (settled) break;
+      for (int f = 0; f < num_feet; ++f) {
+        if (!held(k, f)) continue;
+        const Eigen::Vector3d target =
+            reference.contact_points.col(f) + Eigen::Vector3d(0.0, 0.0, a1.foot_radius);
+        multibody::SolveLegInverseKinematics(model_, work, foot_frames_[f], target, &qk);
+      }
+    }
+    q[k] = qk;
+    q_init.segment<3>(18 * k) = base;
+    q_init.segment<3>(18 * k + 3).setZero();
+    q_init.segment<12>(18 * k + 6) = qk.tail(12);
+  }
+  // Velocities: q_k = q_{k−1} ⊕ v_k dt (the integration residual's convention), v_0 = 0.
+  v_init.head(18).setZero();
+  for (int k = 1; k < n; ++k) {
+    v_init.segment<18>(18 * k) = multibody::Difference(model_, q[k - 1], q[k]) / options_.dt;
+  }
+  // Optionally (FullBodyOptions::initial_forces_from_reference): the forces from the reference
+  // (the SRB's at the interval's midpoint), inside the friction pyramid and the normal-force
+  // bounds, and torques balancing them through the stance legs, τ = −J_legᵀ F. Otherwise the
+  // weight share and τ = 0 stay.
+  if (!options_.initial_forces_from_reference) return;
+  const double f_min = std::max(task_.full_body.min_normal_force, task_.min_normal_force);
+  multibody::Matrix6X<double> jacobian(6, model_.nv);
+  for (int k = 0; k < num_intervals_; ++k) {
+    const Eigen::Matrix3Xd* forces = nullptr;
+    if (reference.has_forces()) {
+      forces = &reference.SampleForces(0.5 * (knot_times_[k] + knot_times_[k + 1]));
+    }
+    multibody::ForwardKinematics(model_, work, q[k]);
+    Eigen::VectorXd tau = Eigen::VectorXd::Zero(12);
+    for (int f = 0; f < num_feet; ++f) {
+      const int i = force_index_[k][f] - force_offset_;
+      if (i < 0) continue;
+      Eigen::Vector3d force = f_init.segment<3>(i);
+      if (forces != nullptr) {
+        force = forces->col(f);
+        force.z() = std::clamp(force.z(), f_min, task_.max_normal_force);
+        const double limit = task_.friction * force.z();
+        force.x() = std::clamp(force.x(), -limit, limit);
+        force.y() = std::clamp(force.y(), -limit, limit);
+        f_init.segment<3>(i) = force;
+      }
+      multibody::FrameJacobian(model_, work, foot_frames_[f],
+                               multibody::ReferenceFrame::kLocalWorldAligned, jacobian);
+      tau -= jacobian.block<3, 12>(0, 6).transpose() * force;
+    }
+    tau_init.segment<12>(12 * k) = tau;
+  }
 }
 
 void FullBodyTranscription::AddDynamics() {

@@ -42,8 +42,9 @@ namespace caper::opt {
 ///
 /// Cost (5): Σ_{k=1}^{N−1} ε_q(|c_k − p_ref,k|² + |δ_k|² + |q_j,k − q_N^d|²) + ε_τ Σ_k |τ_k|²
 /// + ε_N(|c_N − p_ref,N|² + |δ_N|² + |q_j,N − q_N^d|²). The initial guess follows the reference
-/// (paper: q_ref as the initial guess): R = R_ref, the COM on p_ref with the joints at q_N^d,
-/// velocities from the reference's differences, forces sharing the weight.
+/// (paper: q_ref as the initial guess; FullBodyOptions::initial_guess): R = R_ref and the COM on
+/// p_ref, with the stance legs by inverse kinematics on their contact points and the flight legs
+/// moving to q_N^d (kLegInverseKinematics), or with every joint at q_N^d (kFinalJoints).
 class FullBodyTranscription {
  public:
   /// Throws std::invalid_argument on an inconsistent reference or task (naming it), a model that
@@ -85,6 +86,11 @@ class FullBodyTranscription {
  private:
   void BuildSchedule(const FullBodyReference& reference);
   void AddVariables(const FullBodyReference& reference);
+  /// FullBodyInitialGuess::kLegInverseKinematics: overwrites the guesses of all four sets (sizes
+  /// as in AddVariables; the caller clamps q and v to their bounds).
+  void LegInverseKinematicsGuess(const FullBodyReference& reference, Eigen::VectorXd& q_init,
+                                 Eigen::VectorXd& v_init, Eigen::VectorXd& tau_init,
+                                 Eigen::VectorXd& f_init) const;
   void AddDynamics();
   void AddStanceAndContact(const FullBodyReference& reference);
   void AddGeometry();
@@ -100,6 +106,7 @@ class FullBodyTranscription {
   std::vector<int> foot_frames_;
   std::vector<int> phase_knots_;
   std::vector<int> interval_phase_;
+  std::vector<double> knot_times_;        // the reference time each knot reads (k = 0..N)
   std::vector<std::vector<int>> stance_;  // per phase
   std::vector<std::vector<int>> force_index_;
   int num_intervals_ = 0;

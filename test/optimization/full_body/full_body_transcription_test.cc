@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "models/a1/a1_parameters.h"
+#include "models/multibody/center_of_mass.h"
+#include "models/multibody/jacobian.h"
+#include "models/multibody/kinematics.h"
 #include "optimization/full_body/link_geometry.h"
 #include "optimization/nlp/derivative_checker.h"
 #include "test/optimization/full_body/full_body_test_references.h"
@@ -102,6 +105,154 @@ TEST(FullBodyTranscriptionTest, InvalidInputsThrow) {
   bad.stance[0].push_back(7);
   EXPECT_THROW(FullBodyTranscription(model, HopTask(1), bad, ReducedOptions()),
                std::invalid_argument);
+}
+
+// The world position of frame `frame` at knot k of x.
+Eigen::Vector3d FramePosition(const FullBodyTranscription& t, const Eigen::VectorXd& x, int k,
+                              int frame) {
+  multibody::Data data(t.model());
+  multibody::ForwardKinematics(t.model(), data, t.Configuration(x, k));
+  return multibody::UpdateFramePlacement(t.model(), data, frame).translation();
+}
+
+// The worst distance of a held stance foot (in stance over interval k or k − 1) from its contact
+// point (plus the foot radius) over all knots, and how many (knot, foot) pairs were held.
+double WorstStanceFootError(const FullBodyTranscription& t, const FullBodyReference& ref,
+                            const Eigen::VectorXd& x, int* held) {
+  const a1::A1Parameters a1;
+  double worst = 0.0;
+  *held = 0;
+  for (int k = 0; k < t.num_knots(); ++k) {
+    for (int f = 0; f < 4; ++f) {
+      if (!t.InStance(k, f) && !t.InStance(k - 1, f)) continue;
+      ++*held;
+      const Eigen::Vector3d target =
+          ref.contact_points.col(f) + Eigen::Vector3d(0.0, 0.0, a1.foot_radius);
+      const int frame = t.model().FrameIndex(ref.feet[f] + "_foot");
+      worst = std::max(worst, (FramePosition(t, x, k, frame) - target).norm());
+    }
+  }
+  return worst;
+}
+
+// Every entry of x within its variable set's bounds.
+void ExpectWithinBounds(const Program& program, const Eigen::VectorXd& x) {
+  for (const std::string name : {"fb_q", "fb_v", "fb_tau", "fb_force"}) {
+    const VariableSet& set = program.variable_set(name);
+    const Eigen::VectorXd values = program.Values(x, name);
+    for (int i = 0; i < set.size(); ++i) {
+      EXPECT_GE(values[i], set.lower()[i]) << name << " " << i;
+      EXPECT_LE(values[i], set.upper()[i]) << name << " " << i;
+    }
+  }
+}
+
+TEST(FullBodyTranscriptionTest, LegInverseKinematicsGuessPutsTheStanceFeetOnTheirContactPoints) {
+  const multibody::Model model = A1Model();
+  const FullBodyReference ref = HopReference(model, 0.16, 0.16);
+  FullBodyOptions options = ReducedOptions();
+  options.initial_guess = FullBodyInitialGuess::kLegInverseKinematics;
+  FullBodyTranscription t(model, HopTask(3), ref, options);
+  Program& program = t.program();
+  program.Build();
+  const Eigen::VectorXd x = program.InitialValues();
+  int held = 0;
+  EXPECT_LT(WorstStanceFootError(t, ref, x, &held), 1e-6);
+  EXPECT_EQ(held, 4 * 9);  // knots 0..8 of the 8 stance intervals
+  ExpectWithinBounds(program, x);
+  // The base carries the whole-body COM on the reference at every knot.
+  multibody::Data data(model);
+  for (int k = 0; k < t.num_knots(); ++k) {
+    const Eigen::Vector3d com = multibody::CenterOfMass(model, data, t.Configuration(x, k));
+    EXPECT_LT((com - t.knot_data().reference_com[k]).norm(), 1e-6) << "knot " << k;
+  }
+  // The flight legs reach q_N^d the knot before the pre-landing ones (N − a = 13: their joints
+  // are bounded to q_N^d at rest) and move in between.
+  const a1::A1Parameters a1;
+  const Eigen::VectorXd standing = a1.AllLegs(a1.standing_leg_pose);
+  EXPECT_LT((x.segment<12>(t.q_index(12) + 6) - standing).norm(), 1e-12);
+  EXPECT_GT((x.segment<12>(t.q_index(10) + 6) - standing).norm(), 1e-2);
+  // Velocities are the knots' differences: the integration rows hold at the guess.
+  Eigen::VectorXd g(program.num_constraints());
+  program.EvaluateConstraints(x, g);
+  const int offset = program.ConstraintOffset("fb_integration");
+  EXPECT_LT(g.segment(offset, 18 * t.num_intervals()).lpNorm<Eigen::Infinity>(), 1e-9);
+
+  // The joints-at-q_N^d guess leaves the crouched stance feet centimetres off their points.
+  options.initial_guess = FullBodyInitialGuess::kFinalJoints;
+  FullBodyTranscription old_guess(model, HopTask(3), ref, options);
+  old_guess.program().Build();
+  EXPECT_GT(WorstStanceFootError(old_guess, ref, old_guess.program().InitialValues(), &held), 0.02);
+}
+
+TEST(FullBodyTranscriptionTest, LegInverseKinematicsGuessTakesTheReferenceForces) {
+  const multibody::Model model = A1Model();
+  FullBodyReference ref = HopReference(model, 0.16, 0.16);
+  FullBodyOptions options = ReducedOptions();
+  options.initial_guess = FullBodyInitialGuess::kLegInverseKinematics;
+  const JumpTask task = HopTask(3);
+  EXPECT_TRUE(options.initial_forces_from_reference);  // the default
+  // Without forces in the reference: the weight shared by the four stance feet, vertical.
+  {
+    FullBodyTranscription t(model, task, ref, options);
+    t.program().Build();
+    const Eigen::VectorXd x = t.program().InitialValues();
+    const double share = model.TotalMass() * 9.81 / 4.0;
+    EXPECT_NEAR(x[t.force_index(3, 2) + 2], share, 1e-9);
+    EXPECT_EQ(x[t.force_index(3, 2)], 0.0);
+  }
+  // With them and initial_forces_from_reference: each stance force the reference's at the
+  // interval's midpoint (held samples). The reference is sampled at 10 ms, the knots 20 ms apart:
+  // the forces change every other sample, so that a midpoint on a sample time reads the same force
+  // whichever way it rounds.
+  for (std::size_t j = 0; j < ref.times.size(); ++j) {
+    Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, 4);
+    if (ref.times[j] < 0.16) {
+      for (int foot = 0; foot < 4; ++foot) {
+        f.col(foot) << 2.0 - foot, 1.0 + 0.5 * foot, 25.0 + 2.0 * static_cast<double>(j / 2);
+      }
+    }
+    ref.forces.push_back(f);
+  }
+  options.initial_forces_from_reference = false;
+  {
+    // Not asked for: the weight share and no torques still.
+    FullBodyTranscription t(model, task, ref, options);
+    t.program().Build();
+    const Eigen::VectorXd x = t.program().InitialValues();
+    EXPECT_NEAR(x[t.force_index(5, 0) + 2], model.TotalMass() * 9.81 / 4.0, 1e-9);
+    EXPECT_EQ(t.program().Values(x, "fb_tau").norm(), 0.0);
+  }
+  options.initial_forces_from_reference = true;
+  FullBodyTranscription t(model, task, ref, options);
+  Program& program = t.program();
+  program.Build();
+  const Eigen::VectorXd x = program.InitialValues();
+  ExpectWithinBounds(program, x);
+  multibody::Data data(model);
+  multibody::Matrix6X<double> jacobian(6, model.nv);
+  for (int k = 0; k < t.num_intervals(); ++k) {
+    const Eigen::Matrix3Xd& expected = ref.SampleForces((k + 0.5) * t.dt());
+    multibody::ForwardKinematics(model, data, t.Configuration(x, k));
+    Eigen::VectorXd tau = Eigen::VectorXd::Zero(12);
+    for (int f = 0; f < 4; ++f) {
+      if (t.force_index(k, f) < 0) continue;
+      const Eigen::Vector3d force = x.segment<3>(t.force_index(k, f));
+      EXPECT_LT((force - expected.col(f)).norm(), 1e-12) << "interval " << k << " foot " << f;
+      multibody::FrameJacobian(model, data, model.FrameIndex(ref.feet[f] + "_foot"),
+                               multibody::ReferenceFrame::kLocalWorldAligned, jacobian);
+      tau -= jacobian.block<3, 12>(0, 6).transpose() * force;
+    }
+    // τ = −J_legᵀ F through the stance legs (none in the flight: τ = 0 there).
+    EXPECT_LT((x.segment<12>(t.tau_index(k)) - tau).norm(), 1e-9) << "interval " << k;
+    if (k < 8) {
+      EXPECT_GT(tau.norm(), 1.0);
+    } else {
+      EXPECT_EQ(tau.norm(), 0.0);
+    }
+  }
+  // Interval 5 (0.10 to 0.12 s) reads samples 10 or 11: 25 + 2 · 5 N.
+  EXPECT_NEAR(x[t.force_index(5, 0) + 2], 35.0, 1e-12);
 }
 
 // The orientation parameterization has no singularity: a reference that turns 720° about the body
