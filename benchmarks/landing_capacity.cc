@@ -115,35 +115,40 @@ int main(int argc, char** argv) {
     }
     return best;
   }();
-  std::printf("\nstroke ends at the crouch pose, h = %.3f m\n", h_crouch);
-  std::printf("%9s %9s %11s %12s %12s %13s %15s\n", "v (m/s)", "h_td (m)", "needed (J)",
-              "4 legs (J)", "stroke (m)", "needed s (m)", "|z'| at td");
+  // The deepest the leg goes: the calf at its limit (the last pose of the sweep).
+  const double h_limit = points.back().height;
+  std::printf("\nstrokes end at the crouch pose (h = %.3f m) or at the calf limit (h = %.3f m)\n",
+              h_crouch, h_limit);
+  std::printf("%9s %9s %9s %11s %12s %12s %13s %15s\n", "v (m/s)", "h_td (m)", "h_end (m)",
+              "needed (J)", "4 legs (J)", "stroke (m)", "needed s (m)", "|z'| at td");
   for (const double v : speeds) {
-    for (const double h_touchdown : {points.front().height, 0.30, 0.27}) {
-      // Capacity from touchdown down to the crouch, and the stroke at which it would suffice.
-      double work = 0.0, needed_stroke = -1.0, speed_at_touchdown = 0.0;
-      for (size_t i = 1; i < points.size(); ++i) {
-        const LegPoint& a = points[i - 1];
-        const LegPoint& b = points[i];
-        if (a.height > h_touchdown) continue;
-        if (speed_at_touchdown == 0.0) speed_at_touchdown = a.max_speed;
-        if (b.height < h_crouch - 1e-9) break;
-        work += 4.0 * 0.5 * (a.max_force + b.max_force) * (a.height - b.height);
-        const double stroke = h_touchdown - b.height;
-        if (needed_stroke < 0.0 && work >= 0.5 * mass * v * v + mass * g * stroke) {
-          needed_stroke = stroke;
+    for (const double h_touchdown : {points.front().height, 0.30}) {
+      for (const double h_end : {h_crouch, h_limit}) {
+        // Capacity from touchdown down to h_end, and the stroke at which it would suffice.
+        double work = 0.0, needed_stroke = -1.0, speed_at_touchdown = 0.0;
+        for (size_t i = 1; i < points.size(); ++i) {
+          const LegPoint& a = points[i - 1];
+          const LegPoint& b = points[i];
+          if (a.height > h_touchdown) continue;
+          if (speed_at_touchdown == 0.0) speed_at_touchdown = a.max_speed;
+          if (b.height < h_end - 1e-9) break;
+          work += 4.0 * 0.5 * (a.max_force + b.max_force) * (a.height - b.height);
+          const double stroke = h_touchdown - b.height;
+          if (needed_stroke < 0.0 && work >= 0.5 * mass * v * v + mass * g * stroke) {
+            needed_stroke = stroke;
+          }
         }
+        const double stroke = h_touchdown - h_end;
+        const double needed = 0.5 * mass * v * v + mass * g * stroke;
+        char within[32];
+        if (needed_stroke >= 0.0) {
+          std::snprintf(within, sizeof(within), "%.3f", needed_stroke);
+        } else {
+          std::snprintf(within, sizeof(within), "> stroke");
+        }
+        std::printf("%9.2f %9.3f %9.3f %11.1f %12.1f %12.3f %13s %15.2f\n", v, h_touchdown, h_end,
+                    needed, work, stroke, within, speed_at_touchdown);
       }
-      const double stroke = h_touchdown - h_crouch;
-      const double needed = 0.5 * mass * v * v + mass * g * stroke;
-      char within[32];
-      if (needed_stroke >= 0.0) {
-        std::snprintf(within, sizeof(within), "%.3f", needed_stroke);
-      } else {
-        std::snprintf(within, sizeof(within), "> stroke");
-      }
-      std::printf("%9.2f %9.3f %11.1f %12.1f %12.3f %13s %15.2f\n", v, h_touchdown, needed, work,
-                  stroke, within, speed_at_touchdown);
     }
   }
   return 0;
