@@ -25,8 +25,9 @@ FullBodyOptions ReducedOptions() {
   return options;
 }
 
-// Slow (about 50 s on the loaded 2-core machine: 410 Ipopt iterations). A reduced problem (dt = 20
-// ms, 16 intervals): a vertical hop. The optimized trajectory satisfies (4), the integration, and
+// A reduced problem (dt = 20 ms, 16 intervals): a vertical hop, about 100 Ipopt iterations and
+// 2-4 s from the leg-IK initial guess (it was 410 iterations and 50 s from the joints held at
+// q_N^d, and a slow test then). The optimized trajectory satisfies (4), the integration, and
 // every limit to 1e-6.
 TEST(FullBodySolveTest, VerticalHopSatisfiesDynamicsAndLimits) {
   const multibody::Model model = A1Model();
