@@ -5,6 +5,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/center_of_mass.h"
@@ -67,10 +68,10 @@ TEST(FullBodyTranscriptionTest, DerivativesOfEveryBlockMatchFiniteDifferences) {
 TEST(FullBodyTranscriptionTest, DerivativesOfTheClearanceRowsMatchAcrossAPlatformEdge) {
   const multibody::Model model = A1Model();
   JumpTask task = HopTask(2);
-  // A box whose edge (x = 0.1 m) runs between the front and rear legs: the knees and feet cross
-  // the step of the smooth terrain there.
+  // A 0.1 m box whose edge (x = 0.155 m) puts the front foot spheres (x ≈ 0.18 m) in the middle
+  // of the smooth step (the footprint grows by g = 0.025 m).
   task.platforms.push_back(
-      {"box", Eigen::Vector3d(0.3, 0.0, 0.05), Eigen::Vector3d(0.4, 1.0, 0.1)});
+      {"box", Eigen::Vector3d(0.355, 0.0, 0.05), Eigen::Vector3d(0.4, 1.0, 0.1)});
   FullBodyTranscription t(model, task, HopReference(model, 0.08, 0.08), ReducedOptions());
   const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
   const DerivativeCheckReport report = DerivativeChecker(1e-6).Check(t.program(), x);
@@ -89,6 +90,15 @@ TEST(FullBodyTranscriptionTest, SmoothTerrainIsTheBoxTopInsideAndTheGroundBeyond
   EXPECT_LE(h(0.0, 0.3 + 15 * w), 1e-4 * 0.4 + 1e-12);
   EXPECT_LT(h(0.52, 0.0), h(0.51, 0.0));  // falls monotonically across the edge
   EXPECT_EQ(SmoothTerrainHeight(std::vector<PlatformFootprint>{}, w, g, 0.1, 0.2), 0.0);
+  // Stacked footprints take the larger top, they do not add up.
+  const std::vector<PlatformFootprint> two = {{0.0, 0.0, 0.5, 0.3, 0.4}, {0.0, 0.0, 0.2, 0.2, 0.4}};
+  EXPECT_NEAR(SmoothTerrainHeight(two, w, g, 0.0, 0.0), 0.4, 1e-9);
+  // Far from a box the derivative is finite (zero), not inf/inf.
+  using Ad = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+  const Ad far_x(100.0, 2, 0), far_y(0.0, 2, 1);
+  const Ad far = SmoothTerrainHeight(two, w, g, far_x, far_y);
+  EXPECT_TRUE(std::isfinite(far.value()));
+  EXPECT_TRUE(far.derivatives().allFinite());
 }
 
 TEST(FullBodyTranscriptionTest, InvalidInputsThrow) {
