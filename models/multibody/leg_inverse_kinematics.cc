@@ -57,6 +57,7 @@ LegIkResult SolveLegInverseKinematics(const Model& model, Data& data, int foot_f
     Eigen::Matrix3d leg_jacobian;
     for (int c = 0; c < 3; ++c) leg_jacobian.col(c) = jacobian.block<3, 1>(0, iv[c]);
     const Eigen::Vector3d step = leg_jacobian.partialPivLu().solve(error);
+    if (!step.allFinite()) break;  // a singular leg (straight knee): stop where it is
     for (int c = 0; c < 3; ++c) {
       (*q)[iq[c]] = std::clamp((*q)[iq[c]] + step[c], model.lower_position_limit[iq[c]],
                                model.upper_position_limit[iq[c]]);
