@@ -580,12 +580,13 @@ AblationTable ModelTable(const opt::JumpTask& task, const std::vector<ModelRow>&
   for (const ModelRow& r : rows) {
     const JumpOutcome& o = r.outcome;
     const std::string none = "-";
+    const bool touched = r.simulated && o.touchdown_time_s >= 0.0;  // else no yaw at touchdown
     const std::string lift_off =
         std::to_string(r.early_lift_off_knots) + ", " + Fixed(r.max_lift_off_deficit_m * 1e3, 0);
     t.rows.push_back({r.planner, r.planned ? "ok" : ShortStatus(r.status),
                       Fixed(r.target_yaw_deg, 1), r.planned ? Fixed(r.plan_final_yaw_deg, 1) : none,
-                      r.simulated ? Fixed(r.touchdown_yaw_deg, 1) : none,
-                      r.simulated ? Fixed(r.touchdown_yaw_error_deg, 1) : none,
+                      touched ? Fixed(r.touchdown_yaw_deg, 1) : none,
+                      touched ? Fixed(r.touchdown_yaw_error_deg, 1) : none,
                       r.simulated ? Fixed(r.closed_loop_final_yaw_deg, 1) : none,
                       r.simulated ? Fixed(o.final_yaw_error_deg, 1) : none,
                       r.simulated ? Fixed(o.final_position_error_m, 3) : none,
@@ -616,8 +617,9 @@ AblationTable ModelTable(const opt::JumpTask& task, const std::vector<ModelRow>&
       "(no torque optimization, the legs' inertia neglected). Yaw: world-z heading of the trunk. "
       "At touchdown (the detector's switch) it is the turn the jump delivered; the final heading "
       "(touchdown + 1 s) is the landing QP's, which servoes the heading to the target with the "
-      "feet down. Early lift-off: the baseline's stance knots in the last 50 ms of push-off whose "
-      "foot its leg could not reach at full extension, and the largest shortfall.";
+      "feet down. Early lift-off: the baseline's stance knots in the push-off window "
+      "(SrbKinematicsPlannerOptions::lift_off_window) whose foot its leg could not reach at full "
+      "extension, and the largest shortfall.";
   t.json["notes"] = t.notes;
   return t;
 }

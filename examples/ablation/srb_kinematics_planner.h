@@ -77,10 +77,11 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
 /// - base: R_k = R_srb(t_k); position p_base,k = p_com(t_k) − R_k c_b(q_j,k), with c_b the
 ///   whole-body COM in the base frame at the knot's joint angles (so the robot's COM is the
 ///   SRB's; three fixed-point passes with the stance IK);
-/// - stance legs (the SRB plan's contact schedule, by interval as in the full-body problem): the
+/// - stance legs (the SRB plan's contact schedule, by interval; a foot is held at the start knot
+///   of each of its stance intervals, where the full-body problem holds it at both ends): the
 ///   joint angles by the leg's inverse kinematics (multibody::SolveLegInverseKinematics, Newton
 ///   from the previous knot, clamped to the joint position limits) so that the foot stays at its
-///   SRB contact point: p_f = R_kᵀ(p_contact − p_base,k) − p_hip;
+///   SRB contact point, the target in the base frame R_kᵀ(p_contact − p_base,k);
 /// - flight legs: from their angles at the last stance knot to the landing posture q_N^d (the
 ///   task's final_joint_angles, else the A1 standing pose) along a smoothstep 3u² − 2u³ that
 ///   reaches it at the posing time T_posing = (N − a) dt, then held;

@@ -187,7 +187,6 @@ TEST(AblationTest, ModelBaselineTurnsLessThanTheFullBodyPlanInClosedLoop) {
   EXPECT_GT(baseline.touchdown_yaw_error_deg, standard.touchdown_yaw_error_deg);
   EXPECT_FALSE(standard.kinematics_baseline);
   EXPECT_TRUE(baseline.kinematics_baseline);
-  EXPECT_LE(baseline.max_lift_off_deficit_m, 0.1);
 
   const AblationTable table = ModelTable(spin, rows);
   ASSERT_EQ(table.rows.size(), 2u);

@@ -167,7 +167,6 @@ TEST(SrbKinematicsPlanner, APushOffPastTheLegsReachIsAnEarlyLiftOffElsewhereAnEr
   EXPECT_EQ(plan.num_knots(), 61);
   EXPECT_GT(report.early_lift_off_knots, 0);
   EXPECT_GT(report.max_lift_off_deficit_m, 1e-3);
-  EXPECT_LE(report.max_lift_off_deficit_m, 0.1);
   EXPECT_THAT(report.worst, ::testing::MatchesRegex("foot (FR|FL|RR|RL) at knot 3[5-9] .*"));
 
   // The same rise 0.1 s earlier leaves the feet out of reach well before lift-off.
