@@ -15,7 +15,8 @@ enum class FullBodyInitialGuess {
   /// kinematics on its contact point, each flight leg from its last stance angles to q_N^d along a
   /// smoothstep reaching it just before the pre-landing knots; velocities by finite differences
   /// of those knots (base included); the stance forces from the reference's SRB forces and
-  /// τ = −J_legᵀ F (FullBodyOptions::initial_forces_from_reference; else as kFinalJoints).
+  /// τ = −J_legᵀ F (FullBodyOptions::initial_forces_from_reference; off: forces and τ as
+  /// kFinalJoints; on with a reference without forces: the weight share, with τ = −J_legᵀ F).
   kLegInverseKinematics,
 };
 

@@ -28,9 +28,10 @@ struct ContactPhase {
 /// The weights of the SRB cost (2): ε_Ω Ωᵀ Ω + ε_f fᵀ f + ε_R e_Rᵀ e_R per knot (ε_R, ε_Ω >> ε_f).
 /// ε_Ω = 1 made Σ Ω_k² ~10³ times the force term; it falls as the flight lengthens, so every
 /// flip's phases went to their upper bounds (barrel roll 0.8/0.5/0.7 s). At 0.01 the effort term,
-/// the one the timings are meant to minimize (§II-B), weighs in and the flips' timings come out
-/// inside their bounds (barrel roll 0.56/0.40/0.46 s, its two-leg phase at its bound; the double
-/// barrel roll's flight 0.56 s, the paper's 0.55 s).
+/// the one the timings are meant to minimize (§II-B), weighs in and the flips' flights come out
+/// inside their bounds (barrel roll 0.56/0.40/0.46 s; the double barrel roll's flight 0.56 s, the
+/// paper's 0.55 s); the two-leg phases still sit at their 0.4 s bound and the double flips'
+/// four-leg phase at its 0.8 s upper bound.
 struct SrbWeights {
   double angular_velocity = 0.01;  // ε_Ω
   double force = 1e-4;             // ε_f
