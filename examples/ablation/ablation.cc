@@ -68,13 +68,11 @@ AblationTable NewTable(const std::string& ablation, const opt::JumpTask& task,
 
 // Heading (world-z yaw, deg) of the trunk in a configuration or state (quaternion at 3..6).
 double YawDeg(const Eigen::Ref<const Eigen::VectorXd>& q) {
-  const Eigen::Matrix3d r = math::QuaternionToRotation(q.segment<4>(3));
-  return std::atan2(r(1, 0), r(0, 0)) * kDeg;
+  return math::Heading(math::QuaternionToRotation(q.segment<4>(3))) * kDeg;
 }
 
 double TiltDeg(const Eigen::Ref<const Eigen::VectorXd>& state) {
-  const Eigen::Matrix3d r = math::QuaternionToRotation(state.segment<4>(3));
-  return std::acos(std::clamp(r(2, 2), -1.0, 1.0)) * kDeg;
+  return math::Tilt(math::QuaternionToRotation(state.segment<4>(3))) * kDeg;
 }
 
 }  // namespace

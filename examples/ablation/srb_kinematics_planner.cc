@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "framework/math/smoothstep.h"
 #include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/center_of_mass.h"
@@ -33,11 +34,6 @@ std::vector<std::string> JointVectorNames(const multibody::Model& model, int bas
     }
   }
   return names;
-}
-
-double Smoothstep(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3.0 - 2.0 * u);
 }
 
 }  // namespace
@@ -188,7 +184,7 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
       for (int j = 0; j < 3; ++j) {
         const int entry = legs.leg_joints(f)[j];
         q[joint_q + entry] =
-            lift_angles[f][j] + Smoothstep(u) * (final_joints[entry] - lift_angles[f][j]);
+            lift_angles[f][j] + math::Smoothstep(u) * (final_joints[entry] - lift_angles[f][j]);
       }
     }
     // Base and stance legs: the COM on the SRB's, the stance feet on their contact points.

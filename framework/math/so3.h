@@ -13,6 +13,7 @@
 //   singular point), so AutoDiff derivatives are exact on both sides of a branch point.
 // - Nothing here allocates on the heap.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <type_traits>
@@ -296,5 +297,17 @@ Matrix3<double> ProjectToRotation(const Matrix3<double>& M);
 /// |M^T M - I|_2, the spectral norm (largest absolute eigenvalue of the symmetric M^T M - I):
 /// 0 for a rotation (up to round-off). `double` only.
 double OrthogonalityError(const Matrix3<double>& M);
+
+/// Heading of a body-to-world rotation: the world-z angle of the body x axis, atan2(R₁₀, R₀₀)
+/// in (−π, π] (rad).
+inline double Heading(const Eigen::Matrix3d& rotation) {
+  return std::atan2(rotation(1, 0), rotation(0, 0));
+}
+
+/// Tilt of a body-to-world rotation: the angle between the body z axis and world z, in [0, π]
+/// (rad).
+inline double Tilt(const Eigen::Matrix3d& rotation) {
+  return std::acos(std::clamp(rotation(2, 2), -1.0, 1.0));
+}
 
 }  // namespace caper::math

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "framework/math/smoothstep.h"
 #include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/center_of_mass.h"
@@ -258,10 +259,6 @@ void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& r
       if (model_.joint_type[j] != multibody::JointType::kFree) leg_q[f].push_back(model_.idx_q[j]);
     }
   }
-  const auto smoothstep = [](double u) {
-    u = std::clamp(u, 0.0, 1.0);
-    return u * u * (3.0 - 2.0 * u);
-  };
   multibody::Data work(model_);
   std::vector<Eigen::VectorXd> q(n);
   Eigen::VectorXd qk = multibody::Neutral(model_);
@@ -278,7 +275,7 @@ void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& r
       for (const int iq : leg_q[f]) {
         const double goal = d.final_joints[iq - 7];
         const double start = last_held[f] >= 0 ? q[from][iq] : goal;
-        qk[iq] = start + smoothstep(u) * (goal - start);
+        qk[iq] = start + math::Smoothstep(u) * (goal - start);
       }
     }
     // Base and stance legs: the base placed so that the whole-body COM is on p_ref, the held feet

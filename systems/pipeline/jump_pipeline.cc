@@ -18,7 +18,7 @@ LandingSetpoint TaskLandingSetpoint(const opt::JumpTask& task, double standing_h
   LandingSetpoint setpoint;
   setpoint.x = task.target_position.x();
   setpoint.y = task.target_position.y();
-  setpoint.yaw = std::atan2(target(1, 0), target(0, 0));
+  setpoint.yaw = math::Heading(target);
   setpoint.height = opt::TaskTerrain(task).HeightAt(setpoint.x, setpoint.y) + standing_height;
   return setpoint;
 }

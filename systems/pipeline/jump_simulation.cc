@@ -17,9 +17,7 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-double TiltDeg(const Eigen::Matrix3d& rotation) {
-  return std::acos(std::clamp(rotation(2, 2), -1.0, 1.0)) * kDeg;
-}
+double TiltDeg(const Eigen::Matrix3d& rotation) { return math::Tilt(rotation) * kDeg; }
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
@@ -100,8 +98,7 @@ JumpSimulationResult SimulateJump(const opt::JumpTask& task, const opt::SrbPlan&
   const Eigen::Vector3d com = multibody::CenterOfMass(p.plant->model(), data, q);
   const Eigen::Matrix3d rotation = math::QuaternionToRotation(q.segment<4>(3));
   out.final_position_error_m = (com - task.target_position).norm();
-  out.final_yaw_error_deg =
-      std::abs(WrapAngle(std::atan2(rotation(1, 0), rotation(0, 0)) - setpoint.yaw)) * kDeg;
+  out.final_yaw_error_deg = std::abs(WrapAngle(math::Heading(rotation) - setpoint.yaw)) * kDeg;
   out.final_tilt_deg = TiltDeg(rotation);
 
   JumpSimulationResult result;

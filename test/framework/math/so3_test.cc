@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
+#include "framework/math/smoothstep.h"
+
 namespace caper::math {
 namespace {
 
@@ -238,6 +240,30 @@ TEST(So3Test, QuaternionsMatchEigen) {
       EXPECT_NEAR(std::abs(back.dot(xyzw)), 1.0, 1e-14) << angle;
     }
   }
+}
+
+TEST(So3Test, HeadingAndTiltOfRotationsAboutTheAxes) {
+  for (const double a : {-3.0, -1.2, 0.0, 0.4, 2.9}) {
+    // A yaw of a is heading a with no tilt; a roll or pitch of a tilts by |a| (heading 0 or π).
+    EXPECT_NEAR(Heading(Exp(Vector3d(0.0, 0.0, a))), a, 1e-12) << a;
+    EXPECT_NEAR(Tilt(Exp(Vector3d(0.0, 0.0, a))), 0.0, 1e-7) << a;
+    EXPECT_NEAR(Tilt(Exp(Vector3d(a, 0.0, 0.0))), std::abs(a), 1e-7) << a;
+    EXPECT_NEAR(Tilt(Exp(Vector3d(0.0, a, 0.0))), std::abs(a), 1e-7) << a;
+    // Heading after a roll keeps the body x axis: unchanged by any roll.
+    EXPECT_NEAR(Heading(Exp(Vector3d(0.0, 0.0, a)) * Exp(Vector3d(0.7, 0.0, 0.0))), a, 1e-12);
+  }
+}
+
+TEST(SmoothstepTest, RisesFromZeroToOneWithFlatEnds) {
+  EXPECT_EQ(Smoothstep(-1.0), 0.0);
+  EXPECT_EQ(Smoothstep(0.0), 0.0);
+  EXPECT_EQ(Smoothstep(0.5), 0.5);
+  EXPECT_EQ(Smoothstep(1.0), 1.0);
+  EXPECT_EQ(Smoothstep(2.0), 1.0);
+  const double h = 1e-6;  // slope 0 at the ends, 1.5 in the middle
+  EXPECT_NEAR(Smoothstep(h) / h, 0.0, 1e-5);
+  EXPECT_NEAR((1.0 - Smoothstep(1.0 - h)) / h, 0.0, 1e-5);
+  EXPECT_NEAR((Smoothstep(0.5 + h) - Smoothstep(0.5 - h)) / (2 * h), 1.5, 1e-6);
 }
 
 }  // namespace
