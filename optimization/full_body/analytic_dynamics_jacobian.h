@@ -18,44 +18,164 @@
 //   ∂y_c/∂ξ_j = J_c,ang · (dp_j × F) + [j ancestor of, or in, c's joint] (J_j ×m J_c) · f,
 //   ∂y_c/∂F = dp_cᵀ,
 // non-zero only on the foot's support chain (base and its leg).
+//
+// A template on the scalar: double for the Jacobian, and a forward AutoDiff scalar for the exact
+// Hessian (AnalyticDynamicsHessian differentiates these Jacobians once more).
 
+#include <array>
+#include <cmath>
 #include <memory>
+#include <type_traits>
+#include <vector>
 
 #include <Eigen/Core>
 
+#include "framework/math/so3.h"
 #include "models/multibody/rnea_derivatives.h"
+#include "models/multibody/spatial_vector.h"
 #include "optimization/full_body/dynamics_residual.h"
 
 namespace caper::opt {
 
-class AnalyticDynamicsJacobian {
- public:
-  using RneaInput = Eigen::Matrix<double, InverseDynamicsResidual::kInputSize, 1>;
-  using RneaJacobian = Eigen::Matrix<double, kFbVelocitySize, InverseDynamicsResidual::kInputSize>;
-  using ContactJacobian =
-      Eigen::Matrix<double, kFbVelocitySize, ContactGeneralizedForce::kInputSize>;
-  using Residual = Eigen::Matrix<double, kFbVelocitySize, 1>;
+/// The model of `data`, checked: throws std::invalid_argument unless the model's first joint is
+/// the free base (dofs 0-5) with 12 one-dof joints after it (the knot layout of
+/// knot_configuration.h).
+const multibody::Model& CheckedDynamicsModel(const std::shared_ptr<const FullBodyKnotData>& data);
 
-  /// Throws std::invalid_argument unless the model's first joint is the free base (dofs 0-5) with
-  /// 12 one-dof joints after it (the knot layout of knot_configuration.h).
-  explicit AnalyticDynamicsJacobian(std::shared_ptr<const FullBodyKnotData> data);
+template <typename T>
+class AnalyticDynamicsJacobianTpl {
+ public:
+  using RneaInput = Eigen::Matrix<T, InverseDynamicsResidual::kInputSize, 1>;
+  // Fixed-size for double; an AutoDiff scalar makes them too large for Eigen's fixed sizes, so
+  // they are dynamic then (sized by the caller, once).
+  using RneaJacobian =
+      std::conditional_t<std::is_same_v<T, double>,
+                         Eigen::Matrix<T, kFbVelocitySize, InverseDynamicsResidual::kInputSize>,
+                         multibody::MatrixX<T>>;
+  using ContactJacobian =
+      std::conditional_t<std::is_same_v<T, double>,
+                         Eigen::Matrix<T, kFbVelocitySize, ContactGeneralizedForce::kInputSize>,
+                         multibody::MatrixX<T>>;
+  using Residual = Eigen::Matrix<T, kFbVelocitySize, 1>;
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+
+  /// Throws std::invalid_argument on a model without the knot layout (CheckedDynamicsModel).
+  explicit AnalyticDynamicsJacobianTpl(std::shared_ptr<const FullBodyKnotData> data)
+      : data_(std::move(data)),
+        ws_(CheckedDynamicsModel(data_)),
+        q_(multibody::VectorX<T>::Zero(kFbKnotSize + 1)),
+        v_(multibody::VectorX<T>::Zero(kFbVelocitySize)),
+        a_(multibody::VectorX<T>::Zero(kFbVelocitySize)),
+        dtau_dq_(multibody::MatrixX<T>::Zero(kFbVelocitySize, kFbVelocitySize)),
+        dtau_dv_(multibody::MatrixX<T>::Zero(kFbVelocitySize, kFbVelocitySize)),
+        dy_dxi_(std::make_unique<Square>()),
+        base_rotation_t_(Eigen::Matrix<T, 3, 3>::Identity()),
+        right_jacobian_(Eigen::Matrix<T, 3, 3>::Identity()) {}
 
   /// InverseDynamicsResidual's value y and Jacobian (18 × 54) at transcription knot `knot` and
   /// input [x_k; v_k; v_{k+1}]. Keeps q_k's placements for Contact.
-  void Rnea(int knot, const RneaInput& in, Residual& y, RneaJacobian& jacobian) const;
+  void Rnea(int knot, const RneaInput& in, Residual& y, RneaJacobian& jacobian) const {
+    constexpr int n = kFbVelocitySize;
+    const multibody::Model& model = *data_->model;
+    const T dt(data_->dt);
+    q_ = ConfigurationFromKnot<T>(data_->reference_quaternion[knot], in, 0);
+    v_ = in.template segment<n>(kFbKnotSize);
+    a_ = (in.template segment<n>(kFbKnotSize + n) - v_) / dt;
+    multibody::ComputeRneaDerivativesAnalytic(model, ws_, q_, v_, a_, dtau_dq_, dtau_dv_);
+    y = ws_.tau;
+
+    const Vector3 delta = in.template segment<3>(3);
+    base_rotation_t_ =
+        math::QuaternionToRotation(Eigen::Matrix<T, 4, 1>(q_.template segment<4>(3))).transpose();
+    right_jacobian_ = math::RightJacobian(delta);
+    // ∂/∂x_k = ∂τ/∂q · blockdiag(Rᵀ, J_r(δ), I).
+    jacobian.template leftCols<3>().noalias() = dtau_dq_.template leftCols<3>() * base_rotation_t_;
+    jacobian.template middleCols<3>(3).noalias() =
+        dtau_dq_.template middleCols<3>(3) * right_jacobian_;
+    jacobian.template middleCols<kFbJoints>(6) = dtau_dq_.template rightCols<kFbJoints>();
+    jacobian.template middleCols<n>(kFbKnotSize) = dtau_dv_ - ws_.M / dt;
+    jacobian.template rightCols<n>() = ws_.M / dt;
+
+    if (data_->joint_damping > 0.0 || data_->joint_coulomb > 0.0) {
+      using std::tanh;
+      for (int i = 0; i < kFbJoints; ++i) {
+        const T speed = in[kFbKnotSize + n + 6 + i];
+        const T t = tanh(speed / T(data_->coulomb_smoothing));
+        y[6 + i] += T(data_->joint_damping) * speed + T(data_->joint_coulomb) * t;
+        jacobian(6 + i, kFbKnotSize + n + 6 + i) +=
+            T(data_->joint_damping) +
+            T(data_->joint_coulomb) * (T(1.0) - t * t) / T(data_->coulomb_smoothing);
+      }
+    }
+  }
 
   /// ContactGeneralizedForce's value and Jacobian (18 × 21, inputs [x_k; F]) of the foot frame
   /// `foot_frame` at the x_k of the last Rnea call.
-  void Contact(int foot_frame, const Eigen::Vector3d& force, Residual& y,
-               ContactJacobian& jacobian) const;
+  void Contact(int foot_frame, const Vector3& force, Residual& y, ContactJacobian& jacobian) const {
+    using multibody::Vector6;
+    const multibody::Model& model = *data_->model;
+    const multibody::Frame& frame = model.frames[foot_frame];
+    const Vector3 foot =
+        ws_.oMi[frame.body].ActPoint(frame.placement.translation().template cast<T>());
+    Vector6<T> f;
+    f << force, foot.cross(force);
+
+    // The dof columns of the foot's support chain, root first, with their joint's depth.
+    std::array<int, kFbVelocitySize> cols{};
+    std::array<int, kFbVelocitySize> depth{};
+    int count = 0;
+    const std::vector<int>& support = model.support[frame.body];
+    for (int s = 0; s < static_cast<int>(support.size()); ++s) {
+      const int b = support[s];
+      for (int c = 0; c < model.nv_joint[b]; ++c) {
+        cols[count] = model.idx_v[b] + c;
+        depth[count++] = s;
+      }
+    }
+    std::array<Vector3, kFbVelocitySize> dp;  // foot point velocity per dof
+    for (int i = 0; i < count; ++i) {
+      const auto jc = ws_.J.col(cols[i]);
+      dp[i] = jc.template head<3>() + Vector3(jc.template tail<3>()).cross(foot);
+    }
+
+    y.setZero();
+    jacobian.setZero();
+    Square& dy_dxi = *dy_dxi_;
+    dy_dxi.setZero();
+    for (int k = 0; k < count; ++k) {
+      const int ck = cols[k];
+      const Vector6<T> jk = ws_.J.col(ck);
+      y[ck] = jk.dot(f);
+      jacobian.template block<1, 3>(ck, kFbKnotSize) = dp[k].transpose();
+      const Vector3 jk_angular = jk.template tail<3>();
+      for (int j = 0; j < count; ++j) {
+        T d = jk_angular.dot(dp[j].cross(force));
+        if (depth[j] <= depth[k]) {
+          d += multibody::CrossMotion(Vector6<T>(ws_.J.col(cols[j])), jk).dot(f);
+        }
+        dy_dxi(ck, cols[j]) = d;
+      }
+    }
+    jacobian.template leftCols<3>().noalias() = dy_dxi.template leftCols<3>() * base_rotation_t_;
+    jacobian.template middleCols<3>(3).noalias() =
+        dy_dxi.template middleCols<3>(3) * right_jacobian_;
+    jacobian.template middleCols<kFbJoints>(6) = dy_dxi.template rightCols<kFbJoints>();
+  }
 
  private:
+  using Square = Eigen::Matrix<T, kFbVelocitySize, kFbVelocitySize>;
+
   std::shared_ptr<const FullBodyKnotData> data_;
-  mutable multibody::RneaDerivativeWorkspace<double> ws_;
-  mutable Eigen::VectorXd q_, v_, a_;
-  mutable Eigen::MatrixXd dtau_dq_, dtau_dv_;
-  mutable Eigen::Matrix3d base_rotation_t_;  // Rᵀ of the last Rnea call
-  mutable Eigen::Matrix3d right_jacobian_;   // J_r(δ) of the last Rnea call
+  mutable multibody::RneaDerivativeWorkspace<T> ws_;
+  mutable multibody::VectorX<T> q_, v_, a_;
+  mutable multibody::MatrixX<T> dtau_dq_, dtau_dv_;
+  std::unique_ptr<Square> dy_dxi_;  // Contact's ∂y/∂ξ (heap: large for AutoDiff)
+  mutable Eigen::Matrix<T, 3, 3> base_rotation_t_;  // Rᵀ of the last Rnea call
+  mutable Eigen::Matrix<T, 3, 3> right_jacobian_;   // J_r(δ) of the last Rnea call
 };
+
+/// The double instance, the constraint's Jacobian (instantiated in analytic_dynamics_jacobian.cc).
+using AnalyticDynamicsJacobian = AnalyticDynamicsJacobianTpl<double>;
+extern template class AnalyticDynamicsJacobianTpl<double>;
 
 }  // namespace caper::opt

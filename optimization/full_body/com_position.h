@@ -16,6 +16,8 @@ namespace caper::opt {
 struct ComPosition {
   static constexpr int kInputSize = kFbKnotSize;
   static constexpr int kOutputSize = 3;
+  static constexpr auto kHessianInputs = kFbRotationAndJointInputs;
+  static constexpr auto kLinearInputs = kFbPositionInputs;
 
   std::shared_ptr<const FullBodyKnotData> data;
   std::vector<int> knots;

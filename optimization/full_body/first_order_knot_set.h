@@ -16,7 +16,10 @@ namespace caper::opt {
 /// KnotConstraintSet's first-order twin (same knot_inputs convention: column k lists the x_local
 /// entries knot k reads, in the functor's argument order): values and exact Jacobians by
 /// AutoDiff, no Hessian. For functors whose input is too large for the nested AutoDiff Hessian
-/// (the full-body blocks read 18 to 54 variables; the solver uses a limited-memory Hessian).
+/// (the full-body blocks read 18 to 54 variables; with exact Hessians they use
+/// PartialHessianKnotSet instead). An affine functor (the friction pyramid, the voltage band) is
+/// declared so: its Hessian is exactly zero (HasHessian, with an empty pattern), which lets a
+/// program with it have an exact Hessian; the derivative checker verifies the claim.
 template <class Functor>
 class FirstOrderKnotSet final : public ConstraintSet {
  public:
@@ -26,10 +29,11 @@ class FirstOrderKnotSet final : public ConstraintSet {
 
   /// Throws std::invalid_argument if knot_inputs does not have kIn rows.
   FirstOrderKnotSet(std::string name, std::vector<std::string> variable_sets,
-                    Eigen::MatrixXi knot_inputs, Functor functor)
+                    Eigen::MatrixXi knot_inputs, Functor functor, bool affine = false)
       : ConstraintSet(name, kOut * static_cast<int>(knot_inputs.cols()), std::move(variable_sets)),
         function_(std::move(functor)),
-        knot_inputs_(std::move(knot_inputs)) {
+        knot_inputs_(std::move(knot_inputs)),
+        affine_(affine) {
     if (knot_inputs_.rows() != kIn) {
       throw std::invalid_argument("constraint set '" + this->name() + "': knot inputs need " +
                                   std::to_string(kIn) + " rows");
@@ -70,6 +74,15 @@ class FirstOrderKnotSet final : public ConstraintSet {
     }
   }
 
+  /// An affine functor's Hessian: zero, no entries.
+  bool HasHessian() const override { return affine_; }
+  SparsityPattern HessianPattern() const override { return {}; }
+  void EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                       const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                       Eigen::Ref<Eigen::VectorXd> values) const override {
+    if (!affine_) ConstraintSet::EvaluateHessian(x_local, lambda, values);
+  }
+
  private:
   void Gather(const Eigen::Ref<const Eigen::VectorXd>& x_local, int knot) const {
     for (int i = 0; i < kIn; ++i) input_[i] = x_local[knot_inputs_(i, knot)];
@@ -77,6 +90,7 @@ class FirstOrderKnotSet final : public ConstraintSet {
 
   Function function_;
   Eigen::MatrixXi knot_inputs_;
+  bool affine_;
   mutable typename Function::Input input_;
   mutable typename Function::Output output_;
   std::unique_ptr<typename Function::Jacobian> jacobian_ =
@@ -86,9 +100,10 @@ class FirstOrderKnotSet final : public ConstraintSet {
 template <class Functor>
 std::unique_ptr<FirstOrderKnotSet<Functor>> MakeFirstOrderKnotSet(
     std::string name, std::vector<std::string> variable_sets, Eigen::MatrixXi knot_inputs,
-    Functor functor) {
+    Functor functor, bool affine = false) {
   return std::make_unique<FirstOrderKnotSet<Functor>>(std::move(name), std::move(variable_sets),
-                                                      std::move(knot_inputs), std::move(functor));
+                                                      std::move(knot_inputs), std::move(functor),
+                                                      affine);
 }
 
 }  // namespace caper::opt

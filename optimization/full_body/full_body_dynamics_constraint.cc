@@ -1,5 +1,6 @@
 #include "optimization/full_body/full_body_dynamics_constraint.h"
 
+#include <stdexcept>
 #include <utility>
 
 namespace caper::opt {
@@ -32,17 +33,23 @@ FullBodyDynamicsConstraint::FullBodyDynamicsConstraint(std::string name,
                                                        std::vector<std::string> variable_sets,
                                                        std::shared_ptr<const FullBodyKnotData> data,
                                                        std::vector<Knot> knots,
-                                                       JacobianMethod method)
+                                                       JacobianMethod method, bool exact_hessian)
     : ConstraintSet(std::move(name), 18 * static_cast<int>(knots.size()), std::move(variable_sets)),
       knots_(std::move(knots)),
       method_(method),
       rnea_(MakeRnea(data, knots_)),
       contact_(MakeContact(data, knots_)),
-      analytic_(data) {
+      analytic_(data),
+      exact_hessian_(exact_hessian),
+      hessian_(exact_hessian ? std::make_unique<AnalyticDynamicsHessian>(data) : nullptr) {
   int entry = 0;
   for (const Knot& k : knots_) {
     contact_entry_.push_back(entry);
     entry += static_cast<int>(k.foot_frames.size());
+    if (exact_hessian && static_cast<int>(k.forces.size()) > AnalyticDynamicsHessian::kMaxFeet) {
+      throw std::invalid_argument("constraint set '" + this->name() +
+                                  "': the exact Hessian takes at most 4 stance feet per interval");
+    }
   }
 }
 
@@ -141,6 +148,83 @@ void FullBodyDynamicsConstraint::AnalyticJacobian(const Eigen::Ref<const Eigen::
       for (int r = 0; r < 18; ++r) {
         for (int c = 0; c < 18; ++c) values[start + 54 * r + c] -= (*contact_jac_)(r, c);
         for (int c = 0; c < 3; ++c) values[v++] = -(*contact_jac_)(r, 18 + c);
+      }
+    }
+  }
+}
+
+namespace {
+
+constexpr int kU = AnalyticDynamicsHessian::kDirections;
+
+// The global index of Hessian direction d (u = [δ_k; q_j,k; v_k]) of a knot.
+int DirectionIndex(const FullBodyDynamicsConstraint::Knot& k, int d) {
+  return d < 3 + kFbJoints ? k.q + 3 + d : k.v + (d - 3 - kFbJoints);
+}
+
+}  // namespace
+
+// Per knot, in AnalyticDynamicsHessian's local order: (u_c, u_d) for d <= c, (v_{k+1,c}, u_d) and
+// (F_s,c, u_d) for d over [δ; q_j] (their pairs with v_k are zero), the joint speeds of v_{k+1}
+// with themselves.
+SparsityPattern FullBodyDynamicsConstraint::HessianPattern() const {
+  if (!exact_hessian_) return {};
+  constexpr int kConfiguration = 3 + kFbJoints;
+  SparsityPattern pattern;
+  for (const Knot& k : knots_) {
+    for (int c = 0; c < kU; ++c) {
+      for (int d = 0; d <= c; ++d) pattern.push_back({DirectionIndex(k, c), DirectionIndex(k, d)});
+    }
+    for (int c = 0; c < kFbVelocitySize; ++c) {
+      for (int d = 0; d < kConfiguration; ++d) {
+        pattern.push_back({k.v_next + c, DirectionIndex(k, d)});
+      }
+    }
+    for (int i = 0; i < kFbJoints; ++i) pattern.push_back({k.v_next + 6 + i, k.v_next + 6 + i});
+    for (const int f : k.forces) {
+      for (int c = 0; c < 3; ++c) {
+        for (int d = 0; d < kConfiguration; ++d) pattern.push_back({f + c, DirectionIndex(k, d)});
+      }
+    }
+  }
+  return pattern;
+}
+
+void FullBodyDynamicsConstraint::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                                                 const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                                 Eigen::Ref<Eigen::VectorXd> values) const {
+  if (!exact_hessian_) ConstraintSet::EvaluateHessian(x_local, lambda, values);
+  constexpr int kConfiguration = 3 + kFbJoints;
+  Eigen::Index v = 0;
+  for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
+    const Knot& knot = knots_[j];
+    const int num_feet = static_cast<int>(knot.forces.size());
+    const int count = kU * (kU + 1) / 2 + kFbVelocitySize * kConfiguration + kFbJoints +
+                      3 * kConfiguration * num_feet;
+    const AnalyticDynamicsHessian::Multipliers l = lambda.segment<kFbVelocitySize>(18 * j);
+    if (l.isZero(0.0)) {
+      values.segment(v, count).setZero();
+      v += count;
+      continue;
+    }
+    GatherRnea(x_local, knot);
+    hessian_->Rnea(knot.interval, rnea_in_, l);
+    for (int s = 0; s < num_feet; ++s) {
+      hessian_->AddContact(s, knot.foot_frames[s], x_local.segment<3>(knot.forces[s]), l);
+    }
+    const AnalyticDynamicsHessian::Rows& rows = hessian_->rows();
+    for (int c = 0; c < kU; ++c) {
+      for (int d = 0; d <= c; ++d) values[v++] = rows(c, d);
+    }
+    for (int c = 0; c < kFbVelocitySize; ++c) {
+      for (int d = 0; d < kConfiguration; ++d) values[v++] = rows(kU + c, d);
+    }
+    for (int i = 0; i < kFbJoints; ++i) values[v++] = hessian_->friction_diagonal()[i];
+    for (int s = 0; s < num_feet; ++s) {
+      for (int c = 0; c < 3; ++c) {
+        for (int d = 0; d < kConfiguration; ++d) {
+          values[v++] = rows(kU + kFbVelocitySize + 3 * s + c, d);
+        }
       }
     }
   }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "optimization/full_body/analytic_dynamics_hessian.h"
 #include "optimization/full_body/analytic_dynamics_jacobian.h"
 #include "optimization/full_body/dynamics_residual.h"
 #include "optimization/nlp/autodiff_function.h"
@@ -17,8 +18,10 @@ namespace caper::opt {
 ///   RNEA(q_k, v_k, (v_{k+1} − v_k)/dt) [+ friction] − S τ_k − Σ_s J_s(q_k)ᵀ F_s,k = 0,
 /// with exact first derivatives: by hand (analytic_dynamics_jacobian.h, the default) or, as the
 /// reference, the RNEA part by AutoDiff over its 54 inputs and each foot's contact term by AutoDiff
-/// over its 21; −S τ_k exactly. x_local is the full-body x (all four variable sets, so local
-/// indices are global).
+/// over its 21; −S τ_k exactly. With exact_hessian, also the Hessian of λᵀg per interval
+/// (AnalyticDynamicsHessian; per knot the pairs within [δ_k; q_j,k; v_k], those of v_{k+1} and of
+/// each force with [δ_k; q_j,k], and the joint speeds' diagonal of v_{k+1}). x_local is the
+/// full-body x (all four variable sets, so local indices are global).
 class FullBodyDynamicsConstraint final : public ConstraintSet {
  public:
   enum class JacobianMethod { kAnalytic, kAutoDiff };
@@ -32,13 +35,19 @@ class FullBodyDynamicsConstraint final : public ConstraintSet {
 
   FullBodyDynamicsConstraint(std::string name, std::vector<std::string> variable_sets,
                              std::shared_ptr<const FullBodyKnotData> data, std::vector<Knot> knots,
-                             JacobianMethod method = JacobianMethod::kAnalytic);
+                             JacobianMethod method = JacobianMethod::kAnalytic,
+                             bool exact_hessian = false);
 
   void Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_local,
                 Eigen::Ref<Eigen::VectorXd> g) const override;
   SparsityPattern JacobianPattern() const override;
   void EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
                         Eigen::Ref<Eigen::VectorXd> values) const override;
+  bool HasHessian() const override { return exact_hessian_; }
+  SparsityPattern HessianPattern() const override;
+  void EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                       const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                       Eigen::Ref<Eigen::VectorXd> values) const override;
 
  private:
   using Rnea = AutoDiffFunction<InverseDynamicsResidual, 54, 18>;
@@ -55,6 +64,8 @@ class FullBodyDynamicsConstraint final : public ConstraintSet {
   Rnea rnea_;
   Contact contact_;
   AnalyticDynamicsJacobian analytic_;
+  bool exact_hessian_;
+  std::unique_ptr<AnalyticDynamicsHessian> hessian_;  // with exact_hessian
   mutable Rnea::Input rnea_in_;
   mutable Contact::Input contact_in_;
   mutable Rnea::Output out_, contact_out_;

@@ -24,7 +24,10 @@ enum class FullBodyInitialGuess {
 /// the task's FullBodySettings.
 struct FullBodyOptions {
   double dt = 0.01;  // knot spacing (s); N_i = round(T_i / dt), at least 1
-  /// Ipopt: limited-memory Hessian (the constraint blocks give exact first derivatives only).
+  /// Exact Hessians of the Lagrangian (every block gives its second derivatives; Ipopt's
+  /// hessian_approximation exact) instead of L-BFGS. SolveFullBody sets solver.hessian from it.
+  bool exact_hessian = false;
+  /// Ipopt: limited-memory Hessian unless exact_hessian.
   SolverOptions solver = [] {
     SolverOptions s;
     s.tolerance = 1e-6;

@@ -25,7 +25,9 @@
 #include "optimization/full_body/link_geometry.h"
 #include "optimization/full_body/stance_foot_position.h"
 #include "optimization/full_body/timed_constraint_set.h"
+#include "optimization/full_body/timed_cost_term.h"
 #include "optimization/nlp/knot_cost_term.h"
+#include "optimization/nlp/partial_hessian_knot_set.h"
 
 namespace caper::opt {
 namespace {
@@ -38,6 +40,20 @@ using A1Geometry = LinkGeometry<kGeometryPoints, kGeometryPairs, kGeometryTrunk>
 
 [[noreturn]] void Fail(const std::string& what) {
   throw std::invalid_argument("full-body transcription: " + what);
+}
+
+// A nonlinear per-knot block: with exact Hessians over the functor's kHessianInputs
+// (PartialHessianKnotSet), else first derivatives only.
+template <class Functor>
+std::unique_ptr<ConstraintSet> MakeNonlinearKnotSet(bool exact_hessian, std::string name,
+                                                    std::vector<std::string> variable_sets,
+                                                    Eigen::MatrixXi knot_inputs, Functor functor) {
+  if (exact_hessian) {
+    return MakePartialHessianKnotSet(std::move(name), std::move(variable_sets),
+                                     std::move(knot_inputs), std::move(functor));
+  }
+  return MakeFirstOrderKnotSet(std::move(name), std::move(variable_sets), std::move(knot_inputs),
+                               std::move(functor));
 }
 
 }  // namespace
@@ -361,7 +377,9 @@ void FullBodyTranscription::AddDynamics() {
     }
     knots.push_back(std::move(knot));
   }
-  wrap(std::make_unique<FullBodyDynamicsConstraint>("fb_dynamics", sets_, data_, std::move(knots)));
+  wrap(std::make_unique<FullBodyDynamicsConstraint>(
+      "fb_dynamics", sets_, data_, std::move(knots),
+      FullBodyDynamicsConstraint::JacobianMethod::kAnalytic, options_.exact_hessian));
   // q_{k+1} = q_k ⊕ v_{k+1} dt.
   IntegrationResidual integration;
   integration.data = data_;
@@ -374,7 +392,8 @@ void FullBodyTranscription::AddDynamics() {
       inputs(36 + r, k) = v_index(k + 1) + r;
     }
   }
-  wrap(MakeFirstOrderKnotSet("fb_integration", sets_, inputs, std::move(integration)));
+  wrap(MakeNonlinearKnotSet(options_.exact_hessian, "fb_integration", sets_, inputs,
+                            std::move(integration)));
 }
 
 void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& reference) {
@@ -407,7 +426,8 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
     for (int r = 0; r < 18; ++r) inputs(r, j) = q_index(stance.knots[j]) + r;
     bound.segment<3>(3 * j) = targets[j];
   }
-  auto stance_set = MakeFirstOrderKnotSet("fb_stance_feet", sets_, inputs, std::move(stance));
+  auto stance_set = MakeNonlinearKnotSet(options_.exact_hessian, "fb_stance_feet", sets_, inputs,
+                                         std::move(stance));
   stance_set->SetBounds(bound, bound);
   wrap(std::move(stance_set));
 
@@ -417,7 +437,8 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
   com.knots = {0};
   Eigen::MatrixXi com_inputs(18, 1);
   for (int r = 0; r < 18; ++r) com_inputs(r, 0) = q_index(0) + r;
-  auto com_set = MakeFirstOrderKnotSet("fb_initial_com", sets_, com_inputs, std::move(com));
+  auto com_set = MakeNonlinearKnotSet(options_.exact_hessian, "fb_initial_com", sets_, com_inputs,
+                                      std::move(com));
   com_set->SetBounds(data_->reference_com[0], data_->reference_com[0]);
   wrap(std::move(com_set));
 
@@ -428,8 +449,8 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
     final_com.knots = {num_intervals_};
     Eigen::MatrixXi final_inputs(18, 1);
     for (int r = 0; r < 18; ++r) final_inputs(r, 0) = q_index(num_intervals_) + r;
-    auto final_set =
-        MakeFirstOrderKnotSet("fb_final_com", sets_, final_inputs, std::move(final_com));
+    auto final_set = MakeNonlinearKnotSet(options_.exact_hessian, "fb_final_com", sets_,
+                                          final_inputs, std::move(final_com));
     const Eigen::Vector3d tol = Eigen::Vector3d::Constant(options_.final_com_tolerance);
     final_set->SetBounds(data_->reference_com[num_intervals_] - tol,
                          data_->reference_com[num_intervals_] + tol);
@@ -442,8 +463,8 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
     for (int j = 0; j < num_forces_; ++j) {
       for (int c = 0; c < 3; ++c) f_inputs(c, j) = force_offset_ + 3 * j + c;
     }
-    auto friction =
-        MakeFirstOrderKnotSet("fb_friction", sets_, f_inputs, FrictionPyramid{task_.friction});
+    auto friction = MakeFirstOrderKnotSet("fb_friction", sets_, f_inputs,
+                                          FrictionPyramid{task_.friction}, /*affine=*/true);
     friction->SetBounds(Eigen::VectorXd::Constant(4 * num_forces_, -kInf),
                         Eigen::VectorXd::Zero(4 * num_forces_));
     wrap(std::move(friction));
@@ -462,7 +483,7 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
         v_inputs(24 + r, k) = v_index(k + 1) + 6 + r;
       }
     }
-    auto set = MakeFirstOrderKnotSet("fb_voltage", sets_, v_inputs, envelope);
+    auto set = MakeFirstOrderKnotSet("fb_voltage", sets_, v_inputs, envelope, /*affine=*/true);
     const Eigen::VectorXd vmax = Eigen::VectorXd::Constant(24, m.max_voltage);
     set->SetBounds((-vmax).replicate(num_intervals_, 1), vmax.replicate(num_intervals_, 1));
     wrap(std::move(set));
@@ -551,7 +572,8 @@ void FullBodyTranscription::AddGeometry() {
     lower.segment(row + kGeometryPoints + kGeometryPairs, kGeometryTrunk)
         .setConstant(options_.self_collision ? 1.0 : -kInf);
   }
-  auto set = MakeFirstOrderKnotSet("fb_geometry", sets_, inputs, std::move(geometry));
+  auto set = MakeNonlinearKnotSet(options_.exact_hessian, "fb_geometry", sets_, inputs,
+                                  std::move(geometry));
   set->SetBounds(lower, upper);
   program_.AddConstraintSet(std::make_unique<TimedConstraintSet>(std::move(set), timer_));
 }
@@ -567,14 +589,18 @@ void FullBodyTranscription::AddCosts() {
     tracking.weights.push_back(k == n - 1 ? s.weight_terminal : s.weight_configuration);
     for (int r = 0; r < 18; ++r) inputs(r, k - 1) = q_index(k) + r;
   }
-  program_.AddCostTerm(std::make_unique<KnotCostTerm<TrackingCost, 18>>(
-      "fb_tracking", sets_, inputs, std::move(tracking)));
+  program_.AddCostTerm(std::make_unique<TimedCostTerm>(
+      std::make_unique<KnotCostTerm<TrackingCost, 18>>("fb_tracking", sets_, inputs,
+                                                       std::move(tracking), options_.exact_hessian),
+      timer_));
   Eigen::MatrixXi tau_inputs(12, num_intervals_);
   for (int k = 0; k < num_intervals_; ++k) {
     for (int r = 0; r < 12; ++r) tau_inputs(r, k) = tau_index(k) + r;
   }
-  program_.AddCostTerm(std::make_unique<KnotCostTerm<TorqueCost, 12>>(
-      "fb_torque", sets_, tau_inputs, TorqueCost{s.weight_torque}));
+  program_.AddCostTerm(std::make_unique<TimedCostTerm>(
+      std::make_unique<KnotCostTerm<TorqueCost, 12>>(
+          "fb_torque", sets_, tau_inputs, TorqueCost{s.weight_torque}, options_.exact_hessian),
+      timer_));
 }
 
 Eigen::VectorXd FullBodyTranscription::Configuration(const Eigen::VectorXd& x, int k) const {

@@ -10,8 +10,11 @@
 //   q_j,k+1 − q_j,k − q̇_j,k+1 dt = 0,
 // with [ν; ω] the base part of v_{k+1} (body frame), R_k = R_ref,k Exp(δ_k) and J_l(φ) = J_r(−φ)
 // the left Jacobian of SO(3) (the translation part of the SE(3) exponential).
-// Inputs (54): [x_k (18); x_{k+1} (18); v_{k+1} (18)]. Output: 18.
+// Inputs (54): [x_k (18); x_{k+1} (18); v_{k+1} (18)]. Output: 18. Second derivatives involve
+// only δ_k, δ_{k+1} and the base part [ν; ω] of v_{k+1}; p and the joints enter linearly
+// (PartialHessianKnotSet's kHessianInputs and kLinearInputs).
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -25,6 +28,16 @@ namespace caper::opt {
 struct IntegrationResidual {
   static constexpr int kInputSize = 2 * kFbKnotSize + kFbVelocitySize;
   static constexpr int kOutputSize = kFbKnotSize;
+  static constexpr std::array<int, 12> kHessianInputs{3, 4, 5, 21, 22, 23, 36, 37, 38, 39, 40, 41};
+  static constexpr std::array<int, 42> kLinearInputs = [] {
+    std::array<int, 42> linear{};
+    int n = 0;
+    for (int i = 0; i < kInputSize; ++i) {
+      const bool hessian = (i >= 3 && i < 6) || (i >= 21 && i < 24) || (i >= 36 && i < 42);
+      if (!hessian) linear[n++] = i;
+    }
+    return linear;
+  }();
 
   std::shared_ptr<const FullBodyKnotData> data;
   std::vector<int> knots;  // k of each row block (couples k and k + 1)

@@ -11,6 +11,7 @@
 // unit quaternion of R_k is quat_ref,k ⊗ QuaternionExp(δ_k), and QuaternionExp switches to its
 // Taylor series near δ = 0 so AutoDiff derivatives are exact there too.
 
+#include <array>
 #include <memory>
 
 #include <Eigen/Core>
@@ -24,6 +25,12 @@ namespace caper::opt {
 inline constexpr int kFbKnotSize = 18;  // p, δ, 12 joints (the A1; see CheckModel)
 inline constexpr int kFbVelocitySize = 18;
 inline constexpr int kFbJoints = 12;
+
+/// For PartialHessianKnotSet: a function of the world points of the robot at x_k alone (foot,
+/// COM) is affine in p (the points move with it) and nonlinear in δ and the joints.
+inline constexpr std::array<int, 3> kFbPositionInputs{0, 1, 2};
+inline constexpr std::array<int, 15> kFbRotationAndJointInputs{3,  4,  5,  6,  7,  8,  9, 10,
+                                                               11, 12, 13, 14, 15, 16, 17};
 
 /// The unit quaternion (x, y, z, w) of Exp(δ): [sin(θ/2) δ/θ; cos(θ/2)], θ = |δ|, with the series
 /// sin(θ/2)/θ = 1/2 − θ²/48 + θ⁴/3840, cos(θ/2) = 1 − θ²/8 + θ⁴/384 below θ² = 1e-6 (first

@@ -20,7 +20,9 @@
 //      sphere outside the trunk, as Σ_i (p_i / a_i)⁸ ≥ 1 in the trunk frame with semi-axes
 //      a_i = 3^{1/8}·(h_i + r + margin) (h the box half extents): that superellipsoid contains the
 //      grown box, so the row is conservative and smooth.
-// Inputs: x_k (18). Outputs: kPoints + kPairs + kTrunkPoints rows.
+// Inputs: x_k (18). Outputs: kPoints + kPairs + kTrunkPoints rows. The base height p_z enters
+// only the clearance rows, linearly (PartialHessianKnotSet's kLinearInputs); p_x, p_y move the
+// points over the terrain's edges.
 
 #include <array>
 #include <memory>
@@ -77,6 +79,9 @@ template <int kPoints, int kPairs, int kTrunkPoints>
 struct LinkGeometry {
   static constexpr int kInputSize = kFbKnotSize;
   static constexpr int kOutputSize = kPoints + kPairs + kTrunkPoints;
+  static constexpr std::array<int, 17> kHessianInputs{0,  1,  3,  4,  5,  6,  7,  8, 9,
+                                                      10, 11, 12, 13, 14, 15, 16, 17};
+  static constexpr std::array<int, 1> kLinearInputs{2};
 
   std::shared_ptr<const FullBodyKnotData> data;
   std::vector<int> knots;

@@ -27,8 +27,11 @@ FullBodyResult SolveFullBody(const multibody::Model& model, const JumpTask& task
   result.num_variables = program.num_variables();
   result.num_constraints = program.num_constraints();
   result.phase_knots = transcription.phase_knots();
+  SolverOptions solver_options = options.solver;
+  solver_options.hessian =
+      options.exact_hessian ? HessianMode::kExact : HessianMode::kLimitedMemory;
   IpoptSolver solver;
-  result.solver = solver.Solve(program, options.solver);
+  result.solver = solver.Solve(program, solver_options);
   result.evaluation = *transcription.timer();
   result.plan = transcription.PlanFromSolution(result.solver.x);
   result.max_dynamics_residual = transcription.MaxDynamicsResidual(result.solver.x);

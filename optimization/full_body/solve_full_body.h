@@ -23,8 +23,8 @@ struct FullBodyResult {
   std::vector<int> phase_knots;  // N_i
   /// Worst residual of (4) and of q_{k+1} = q_k ⊕ v_{k+1} dt, recomputed from the plan.
   double max_dynamics_residual = 0.0;
-  /// Time in the constraint blocks (values vs Jacobians) during the solve; the rest of
-  /// solver.wall_time_s is Ipopt's linear algebra, L-BFGS and the cost terms.
+  /// Time in the constraint blocks and cost terms (values vs first derivatives vs Hessians)
+  /// during the solve; the rest of solver.wall_time_s is Ipopt's linear algebra and L-BFGS.
   EvaluationTimer evaluation;
   double build_time_s = 0.0;
 

@@ -43,4 +43,13 @@ void TimedConstraintSet::EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd
   ++timer_->derivative_calls;
 }
 
+void TimedConstraintSet::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                                         const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                         Eigen::Ref<Eigen::VectorXd> values) const {
+  const auto start = std::chrono::steady_clock::now();
+  inner_->EvaluateHessian(x_local, lambda, values);
+  timer_->hessian_s += Seconds(start);
+  ++timer_->hessian_calls;
+}
+
 }  // namespace caper::opt

@@ -8,7 +8,8 @@
 namespace caper::opt {
 
 /// A constraint set that forwards to another and adds the wall time of its evaluations to a
-/// shared EvaluationTimer (name, size, variable sets and bounds are the inner set's).
+/// shared EvaluationTimer (name, size, variable sets and bounds are the inner set's; so is the
+/// Hessian, when the inner set has one).
 class TimedConstraintSet final : public ConstraintSet {
  public:
   /// Throws std::invalid_argument if inner or timer is null.
@@ -21,6 +22,11 @@ class TimedConstraintSet final : public ConstraintSet {
   SparsityPattern JacobianPattern() const override { return inner_->JacobianPattern(); }
   void EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
                         Eigen::Ref<Eigen::VectorXd> values) const override;
+  bool HasHessian() const override { return inner_->HasHessian(); }
+  SparsityPattern HessianPattern() const override { return inner_->HessianPattern(); }
+  void EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
+                       const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                       Eigen::Ref<Eigen::VectorXd> values) const override;
 
  private:
   std::unique_ptr<ConstraintSet> inner_;

@@ -9,7 +9,7 @@
 #include "framework/math/so3.h"
 #include "optimization/nlp/knot_constraint_set.h"
 #include "optimization/nlp/knot_cost_term.h"
-#include "optimization/srb_timing/partial_hessian_knot_set.h"
+#include "optimization/nlp/partial_hessian_knot_set.h"
 #include "optimization/srb_timing/srb_contact_functions.h"
 #include "optimization/srb_timing/srb_cost_functions.h"
 #include "optimization/srb_timing/srb_dynamics_functions.h"

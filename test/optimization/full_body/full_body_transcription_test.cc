@@ -1,8 +1,11 @@
 #include "optimization/full_body/full_body_transcription.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/AutoDiff>
@@ -76,6 +79,46 @@ TEST(FullBodyTranscriptionTest, DerivativesOfTheClearanceRowsMatchAcrossAPlatfor
   const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
   const DerivativeCheckReport report = DerivativeChecker(1e-6).Check(t.program(), x);
   EXPECT_TRUE(report.Passed(1e-5)) << report.ToString();
+}
+
+// FullBodyOptions::exact_hessian: every block's λᵀ∇²g (and the costs' ∇²f) against central
+// differences of its exact first derivatives, at a random point with joint friction, the voltage
+// band and a platform edge under the front feet (so the terrain's second derivatives count).
+TEST(FullBodyTranscriptionTest, ExactHessiansOfEveryBlockMatchFiniteDifferences) {
+  const multibody::Model model = A1Model();
+  JumpTask task = HopTask(2);
+  task.full_body.joint_friction = true;
+  task.platforms.push_back(
+      {"box", Eigen::Vector3d(0.355, 0.0, 0.05), Eigen::Vector3d(0.4, 1.0, 0.1)});
+  FullBodyOptions options = ReducedOptions();
+  options.exact_hessian = true;
+  options.voltage_envelope = true;
+  FullBodyTranscription t(model, task, HopReference(model, 0.08, 0.08), options);
+  const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
+  ASSERT_TRUE(t.program().HasExactHessian());
+  // Steps of 1e-5: the trunk rows (Σ u⁸, large away from the trunk) have Jacobian entries whose
+  // differences at 1e-6 carry ~1e-5 of roundoff (measured: the geometry Hessian's worst relative
+  // error 1.3e-5 at 1e-6, 2e-6 at 1e-5, 2e-4 at 1e-4).
+  const DerivativeCheckReport report = DerivativeChecker(1e-5).Check(t.program(), x);
+  std::vector<std::string> with_hessian;
+  for (const DerivativeCheckEntry& e : report.entries) {
+    if (e.kind == "hessian") with_hessian.push_back(e.block);
+  }
+  for (const char* block :
+       {"fb_dynamics", "fb_integration", "fb_stance_feet", "fb_initial_com", "fb_final_com",
+        "fb_friction", "fb_voltage", "fb_geometry", "fb_tracking", "fb_torque", "program"}) {
+    EXPECT_NE(std::find(with_hessian.begin(), with_hessian.end(), block), with_hessian.end())
+        << block;
+  }
+  EXPECT_TRUE(report.Passed(1e-5)) << report.ToString();
+}
+
+// Without exact_hessian the nonlinear blocks have first derivatives only (Ipopt's L-BFGS).
+TEST(FullBodyTranscriptionTest, WithoutExactHessianTheProgramHasNone) {
+  const multibody::Model model = A1Model();
+  FullBodyTranscription t(model, HopTask(2), HopReference(model, 0.08, 0.08), ReducedOptions());
+  t.program().Build();
+  EXPECT_FALSE(t.program().HasExactHessian());
 }
 
 TEST(FullBodyTranscriptionTest, SmoothTerrainIsTheBoxTopInsideAndTheGroundBeyondItsEdge) {

@@ -23,7 +23,8 @@ namespace caper::opt {
 /// among them is zero) and the inputs that enter only as an added linear term as
 /// `kLinearInputs` (no second derivative at all). The Hessian of λᵀf then has rows only at
 /// kHessianInputs; they come from forward-over-forward AutoDiff with the outer pass over those
-/// K inputs alone (n·K derivative pairs instead of n², for RotationStep 63 instead of 441), and
+/// K inputs alone and the inner one over the n − L inputs that are not linear (at most n·K
+/// derivative pairs instead of n², for RotationStep 63 instead of 441), and
 /// the pattern lists only those rows minus the linear columns (RotationStep: 33 entries per knot
 /// instead of 231), which also keeps MUMPS's factor small. A wrong declaration shows up as a
 /// mismatch in the derivative checker (the tests run it on every block).
@@ -34,8 +35,9 @@ class PartialHessianKnotSet final : public ConstraintSet {
   static constexpr int kIn = Functor::kInputSize;
   static constexpr int kOut = Functor::kOutputSize;
   static constexpr int kK = static_cast<int>(Functor::kHessianInputs.size());
+  static constexpr int kN = kIn - static_cast<int>(Functor::kLinearInputs.size());  // not linear
   using Function = AutoDiffFunction<Functor, kIn, kOut>;
-  using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, kIn, 1>>;
+  using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, kN, 1>>;
   using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, kK, 1>>;
 
   /// knot_inputs is kIn × K (see KnotConstraintSet). Throws std::invalid_argument on a wrong row
@@ -52,6 +54,13 @@ class PartialHessianKnotSet final : public ConstraintSet {
     std::array<char, kIn> kind{};  // 0 other, 1 Hessian input, 2 linear
     for (int a : Functor::kHessianInputs) kind[a] = 1;
     for (int a : Functor::kLinearInputs) kind[a] = 2;
+    // The inner pass's direction of each input that is not linear.
+    int next = 0;
+    for (int b = 0; b < kIn; ++b) inner_[b] = kind[b] == 2 ? -1 : next++;
+    if (next != kN) {
+      throw std::invalid_argument("constraint set '" + this->name() +
+                                  "': an input listed twice in kLinearInputs");
+    }
     // Entries per knot: (a, b) for Hessian inputs a (position s) and b either a Hessian input
     // at position <= s or an input that is neither.
     for (int s = 0; s < kK; ++s) {
@@ -118,7 +127,7 @@ class PartialHessianKnotSet final : public ConstraintSet {
                        const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        Eigen::Ref<Eigen::VectorXd> values) const override {
     if (!exact_hessian_) ConstraintSet::EvaluateHessian(x_local, lambda, values);
-    const Eigen::Matrix<double, kIn, 1> zero = Eigen::Matrix<double, kIn, 1>::Zero();
+    const Eigen::Matrix<double, kN, 1> zero = Eigen::Matrix<double, kN, 1>::Zero();
     const int per_knot = static_cast<int>(entries_.size());
     for (int k = 0; k < num_knots(); ++k) {
       Eigen::Ref<Eigen::VectorXd> out = values.segment(k * per_knot, per_knot);
@@ -130,7 +139,7 @@ class PartialHessianKnotSet final : public ConstraintSet {
       Gather(x_local, k);
       Eigen::Matrix<Outer, kIn, 1> ax;
       for (int i = 0; i < kIn; ++i) {
-        ax[i].value() = Inner(input_[i], kIn, i);
+        ax[i].value() = inner_[i] >= 0 ? Inner(input_[i], kN, inner_[i]) : Inner(input_[i], zero);
         ax[i].derivatives().setConstant(Inner(0.0, zero));
       }
       for (int s = 0; s < kK; ++s) {
@@ -138,7 +147,7 @@ class PartialHessianKnotSet final : public ConstraintSet {
       }
       Eigen::Matrix<Outer, kOut, 1> ay;
       Call(k, ax, ay);
-      rows_.setZero();  // rows_(s, b) = Σ_r λ_r ∂²f_r / ∂x_{a_s} ∂x_b
+      rows_.setZero();  // rows_(s, inner_[b]) = Σ_r λ_r ∂²f_r / ∂x_{a_s} ∂x_b
       for (int r = 0; r < kOut; ++r) {
         if (l[r] == 0.0 || ay[r].derivatives().size() == 0) continue;
         for (int s = 0; s < kK; ++s) {
@@ -146,7 +155,9 @@ class PartialHessianKnotSet final : public ConstraintSet {
           if (second.size() != 0) rows_.row(s) += l[r] * second.transpose();
         }
       }
-      for (int e = 0; e < per_knot; ++e) out[e] = rows_(entries_[e].first, entries_[e].second);
+      for (int e = 0; e < per_knot; ++e) {
+        out[e] = rows_(entries_[e].first, inner_[entries_[e].second]);
+      }
     }
   }
 
@@ -168,10 +179,11 @@ class PartialHessianKnotSet final : public ConstraintSet {
   Eigen::MatrixXi knot_inputs_;
   bool exact_hessian_;
   std::vector<std::pair<int, int>> entries_;  // (Hessian-input position, local input)
+  std::array<int, kIn> inner_{};              // inner direction of each input, -1 if linear
   mutable Eigen::Matrix<double, kIn, 1> input_;
   mutable Eigen::Matrix<double, kOut, 1> output_;
   mutable Eigen::Matrix<double, kOut, kIn> jacobian_;
-  mutable Eigen::Matrix<double, kK, kIn> rows_;
+  mutable Eigen::Matrix<double, kK, kN> rows_;
 };
 
 template <class Functor>
