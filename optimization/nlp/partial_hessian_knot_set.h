@@ -24,9 +24,9 @@ namespace caper::opt {
 /// `kLinearInputs` (no second derivative at all). The Hessian of λᵀf then has rows only at
 /// kHessianInputs; they come from forward-over-forward AutoDiff with the outer pass over those
 /// K inputs alone and the inner one over the n − L inputs that are not linear (at most n·K
-/// derivative pairs instead of n², for RotationStep 63 instead of 441), and
-/// the pattern lists only those rows minus the linear columns (RotationStep: 33 entries per knot
-/// instead of 231), which also keeps MUMPS's factor small. A wrong declaration shows up as a
+/// derivative pairs instead of n², for RotationStep 63 instead of 441), and the pattern lists
+/// only those rows minus the linear columns (RotationStep: 33 entries per knot instead of 231),
+/// which also keeps MUMPS's factor small. A wrong declaration shows up as a
 /// mismatch in the derivative checker (the tests run it on every block).
 /// Values and Jacobians are AutoDiffFunction's. Rows of knot k are [k·kOut, (k+1)·kOut).
 template <class Functor>

@@ -93,7 +93,7 @@ TEST(FullBodyTranscriptionTest, ExactHessiansOfEveryBlockMatchFiniteDifferences)
   FullBodyOptions options = ReducedOptions();
   options.exact_hessian = true;
   options.voltage_envelope = true;
-  FullBodyTranscription t(model, task, HopReference(model, 0.08, 0.08), options);
+  FullBodyTranscription t(model, task, HopReference(model, 0.06, 0.06), options);
   const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
   ASSERT_TRUE(t.program().HasExactHessian());
   // Steps of 1e-5: the trunk rows (Σ u⁸, large away from the trunk) have Jacobian entries whose
