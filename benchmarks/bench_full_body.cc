@@ -43,6 +43,8 @@ double Time(const F& f) {
 void PrintBlockTimes(const caper::opt::JumpTask& task, const caper::opt::FullBodyReference& ref,
                      caper::opt::FullBodyOptions options) {
   options.exact_hessian = true;
+  options.base_dynamics =
+      caper::opt::FullBodyBaseDynamics::kNewtonEuler;  // no Hessian of the momentum rows
   caper::multibody::UrdfOptions urdf;
   urdf.floating_base = true;
   const caper::multibody::Model model =
@@ -120,6 +122,8 @@ int main(int argc, char** argv) {
       }
     } else if (arg == "--exact-hessian") {
       options.exact_hessian = true;
+      options.base_dynamics =
+          caper::opt::FullBodyBaseDynamics::kNewtonEuler;  // no Hessian of the momentum rows
     } else if (arg == "--lbfgs") {
       options.exact_hessian = false;
     } else if (arg == "--block-times") {

@@ -38,7 +38,9 @@ void AnalyticDynamicsHessian::Rnea(int knot, const Input& in, const Multipliers&
   Jacobian::RneaInput& x = *in_;
   for (int i = 0; i < InverseDynamicsResidual::kInputSize; ++i) {
     x[i] = Scalar(in[i], Derivatives::Zero());
-    const int d = i < kNext ? RowOfInput(i) : -1;
+    int d = i < kNext ? RowOfInput(i) : -1;
+    if (i >= kNext + 3 && i < kNext + 6)
+      d = AnalyticDynamicsHessian::kKnotDirections + (i - kNext - 3);
     if (d >= 0) x[i].derivatives()[d] = 1.0;
   }
   jacobian_.Rnea(knot, x, *y_, *rnea_);

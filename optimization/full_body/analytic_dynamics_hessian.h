@@ -5,17 +5,19 @@
 // Σ_s J_s(q_k)ᵀ F_s), for Ipopt's exact Hessian mode.
 //
 // Route: the analytic Jacobians of AnalyticDynamicsJacobianTpl, run once more with a forward
-// AutoDiff scalar seeded on the 33 inputs the residual is nonlinear in, u = [δ_k; q_j,k; v_k];
-// the derivative of the contracted row λᵀ∂y/∂w_c along u is row c of the Hessian. Nested AutoDiff
-// over the RNEA would carry 54 × 54 second derivatives per scalar; this carries 33 first ones.
-// What is left out is exactly zero:
+// AutoDiff scalar seeded on the 36 inputs the residual is nonlinear in, u = [δ_k; q_j,k; v_k;
+// ω_{k+1}]; the derivative of the contracted row λᵀ∂y/∂w_c along u is row c of the Hessian. Nested
+// AutoDiff over the RNEA would carry 54 × 54 second derivatives per scalar; this carries 36 first
+// ones. What is left out is exactly zero:
 // - p_k (the base position): the residual is invariant under a translation of the whole robot
 //   (body-frame base wrench, joint torques), so p_k has no derivatives beyond the first (none).
-// - pairs within [v_{k+1}; F; τ]: y is linear in a (so in v_{k+1}) apart from the joint friction,
-//   whose tanh gives the only second derivatives there, on the diagonal of the joint speeds; F
-//   and τ enter linearly; ∂²y/∂a∂v = 0 (y = M(q) a + h(q, v)).
+// - pairs within [v_{k+1}; F; τ] other than those with ω_{k+1}: the acceleration of knot_step.h
+//   is linear in v_{k+1} but for Exp(ω_{k+1} dt) ν_{k+1}, y = M(q) a + h(q, v_k) is linear in a,
+//   the joint friction's tanh gives second derivatives on the diagonal of the joint speeds only,
+//   F and τ enter linearly, and a splits into a part of v_k plus a part of v_{k+1}.
 // The pairs (v_{k+1}, u) and (F, u) are rows of ∂/∂u of the contracted v_{k+1} and F columns.
-// Local order of the Hessian's rows w = [u (33); v_{k+1} (18); F_0 .. F_3 (3 each)].
+// Local order of the Hessian's rows w = [u (36); v_{k+1} (18); F_0 .. F_3 (3 each)]; the rows of
+// u's last three entries stay zero: ω_{k+1}'s own rows are its v_{k+1} rows.
 
 #include <memory>
 
@@ -28,7 +30,9 @@ namespace caper::opt {
 
 class AnalyticDynamicsHessian {
  public:
-  static constexpr int kDirections = 3 + kFbJoints + kFbVelocitySize;  // u = [δ; q_j; v_k]
+  /// u = [δ; q_j; v_k; ω_{k+1}]; the first kKnotDirections are those of knot k.
+  static constexpr int kKnotDirections = 3 + kFbJoints + kFbVelocitySize;
+  static constexpr int kDirections = kKnotDirections + 3;
   static constexpr int kMaxFeet = 4;
   static constexpr int kRows = kDirections + kFbVelocitySize + 3 * kMaxFeet;
   using Derivatives = Eigen::Matrix<double, kDirections, 1>;

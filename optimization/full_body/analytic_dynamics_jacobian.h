@@ -5,8 +5,8 @@
 // directions through the RNEA) was ~1/3 of a full-body solve. Kept: the AutoDiff functors, as the
 // reference the tests compare against.
 //
-// RNEA part, y = RNEA(q_k, v_k, a) [+ friction], a = (v_{k+1} − v_k)/dt:
-//   ∂y/∂v_k = ∂τ/∂v − M/dt,  ∂y/∂v_{k+1} = M/dt [+ friction'],  ∂y/∂x_k = ∂τ/∂q · C,
+// RNEA part, y = RNEA(q_k, v_k, a) [+ friction], a = KnotAcceleration(v_k, v_{k+1}) (knot_step.h):
+//   ∂y/∂v_k = ∂τ/∂v + M ∂a/∂v_k,  ∂y/∂v_{k+1} = M ∂a/∂v_{k+1} [+ friction'],  ∂y/∂x_k = ∂τ/∂q · C,
 // with ∂τ/∂q, ∂τ/∂v, M from ComputeRneaDerivativesAnalytic (Carpentier-Mansard) in the tangent
 // convention M_b ← M_b Exp(ξ) (ξ = [linear; angular], base frame), and C the tangent of the knot
 // coordinates [p; δ; q_j]: p (world) moves the base by ξ_lin = Rᵀ dp, and R = R_ref Exp(δ) gives
@@ -34,6 +34,7 @@
 #include "models/multibody/rnea_derivatives.h"
 #include "models/multibody/spatial_vector.h"
 #include "optimization/full_body/dynamics_residual.h"
+#include "optimization/full_body/knot_step.h"
 
 namespace caper::opt {
 
@@ -79,8 +80,12 @@ class AnalyticDynamicsJacobianTpl {
     const multibody::Model& model = *data_->model;
     const T dt(data_->dt);
     q_ = ConfigurationFromKnot<T>(data_->reference_quaternion[knot], in, 0);
-    v_ = in.template segment<n>(kFbKnotSize);
-    a_ = (in.template segment<n>(kFbKnotSize + n) - v_) / dt;
+    const KnotVelocity<T> v_k = in.template segment<n>(kFbKnotSize);
+    const KnotVelocity<T> v_next = in.template segment<n>(kFbKnotSize + n);
+    v_ = v_k;
+    a_ = KnotAcceleration<T>(v_k, v_next, data_->dt, data_->world_frame_step);
+    KnotAccelerationBaseTerms<T>(v_k, v_next, data_->dt, data_->world_frame_step, da_base_,
+                                 da_base_next_);
     multibody::ComputeRneaDerivativesAnalytic(model, ws_, q_, v_, a_, dtau_dq_, dtau_dv_);
     y = ws_.tau;
 
@@ -93,8 +98,13 @@ class AnalyticDynamicsJacobianTpl {
     jacobian.template middleCols<3>(3).noalias() =
         dtau_dq_.template middleCols<3>(3) * right_jacobian_;
     jacobian.template middleCols<kFbJoints>(6) = dtau_dq_.template rightCols<kFbJoints>();
+    // M ∂a/∂v: ∓M/dt plus the base-linear terms of knot_step.h on M's first three columns.
     jacobian.template middleCols<n>(kFbKnotSize) = dtau_dv_ - ws_.M / dt;
+    jacobian.template middleCols<6>(kFbKnotSize).noalias() +=
+        ws_.M.template leftCols<3>() * da_base_;
     jacobian.template rightCols<n>() = ws_.M / dt;
+    jacobian.template middleCols<6>(kFbKnotSize + n).noalias() +=
+        ws_.M.template leftCols<3>() * da_base_next_;
 
     if (data_->joint_damping > 0.0 || data_->joint_coulomb > 0.0) {
       using std::tanh;
@@ -170,8 +180,9 @@ class AnalyticDynamicsJacobianTpl {
   mutable multibody::VectorX<T> q_, v_, a_;
   mutable multibody::MatrixX<T> dtau_dq_, dtau_dv_;
   std::unique_ptr<Square> dy_dxi_;  // Contact's ∂y/∂ξ (heap: large for AutoDiff)
-  mutable Eigen::Matrix<T, 3, 3> base_rotation_t_;  // Rᵀ of the last Rnea call
-  mutable Eigen::Matrix<T, 3, 3> right_jacobian_;   // J_r(δ) of the last Rnea call
+  mutable Eigen::Matrix<T, 3, 3> base_rotation_t_;         // Rᵀ of the last Rnea call
+  mutable Eigen::Matrix<T, 3, 3> right_jacobian_;          // J_r(δ) of the last Rnea call
+  mutable Eigen::Matrix<T, 3, 6> da_base_, da_base_next_;  // KnotAccelerationBaseTerms
 };
 
 /// The double instance, the constraint's Jacobian (instantiated in analytic_dynamics_jacobian.cc).

@@ -8,7 +8,9 @@
 // of J_s q̇ = 0 is J_s q̈ + J̇_s q̇ = 0). The corrected system is
 //   H q̈ + C q̇ + g = B τ + B_f τ_f + J_sᵀ F_s,     J_s q̈ + J̇_s q̇ = 0.
 // We transcribe it at dt with semi-implicit Euler (integration_residual.h advances q with v_{k+1}):
-//   RNEA(q_k, v_k, (v_{k+1} − v_k)/dt) − S τ_k − Σ_s J_s(q_k)ᵀ F_s,k  [+ d q̇ + f_c tanh(q̇/ε)] = 0,
+//   RNEA(q_k, v_k, a_k) − S τ_k − Σ_s J_s(q_k)ᵀ F_s,k  [+ d q̇ + f_c tanh(q̇/ε)] = 0,
+// a_k = KnotAcceleration(v_k, v_{k+1}) of knot_step.h ((v_{k+1} − v_k)/dt; with the world-frame
+// step the base's linear part is differenced in the world frame),
 // and hold every stance foot at a fixed world point at position level (stance_foot_position.h),
 // which implies the second row at the knots without its drift. J_s is the linear part of the foot
 // frame's Jacobian in world axes (F_s is a force through the foot centre, world frame), so
@@ -30,6 +32,7 @@
 #include "models/multibody/model.h"
 #include "models/multibody/rnea.h"
 #include "optimization/full_body/knot_configuration.h"
+#include "optimization/full_body/knot_step.h"
 
 namespace caper::opt {
 
@@ -44,9 +47,10 @@ struct FullBodyKnotData {
   double joint_damping = 0.0;                         // d (N·m·s/rad), 0 = off
   double joint_coulomb = 0.0;                         // f_c (N·m), 0 = off
   double coulomb_smoothing = 0.05;                    // ε (rad/s)
+  bool world_frame_step = false;                      // the step of knot_step.h
 };
 
-/// RNEA(q_k, v_k, (v_{k+1} − v_k)/dt) [+ joint friction] of inputs [x_k; v_k; v_{k+1}] (54).
+/// RNEA(q_k, v_k, a_k) [+ joint friction] of inputs [x_k; v_k; v_{k+1}] (54), a_k of knot_step.h.
 struct InverseDynamicsResidual {
   static constexpr int kInputSize = kFbKnotSize + 2 * kFbVelocitySize;
   static constexpr int kOutputSize = kFbVelocitySize;
@@ -60,10 +64,12 @@ struct InverseDynamicsResidual {
     const multibody::Model& model = *data->model;
     const multibody::VectorX<T> q =
         ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
-    const multibody::VectorX<T> v = x.template segment<kFbVelocitySize>(kFbKnotSize);
-    const multibody::VectorX<T> v_next =
+    const KnotVelocity<T> v_fixed = x.template segment<kFbVelocitySize>(kFbKnotSize);
+    const KnotVelocity<T> v_next_fixed =
         x.template segment<kFbVelocitySize>(kFbKnotSize + kFbVelocitySize);
-    const multibody::VectorX<T> a = (v_next - v) / T(data->dt);
+    const multibody::VectorX<T> v = v_fixed, v_next = v_next_fixed;
+    const multibody::VectorX<T> a =
+        KnotAcceleration<T>(v_fixed, v_next_fixed, data->dt, data->world_frame_step);
     y = multibody::Rnea(model, FullBodyWorkspace<T>(model), q, v, a);
     if (data->joint_damping > 0.0 || data->joint_coulomb > 0.0) {
       using std::tanh;

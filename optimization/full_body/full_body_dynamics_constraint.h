@@ -15,7 +15,9 @@
 namespace caper::opt {
 
 /// The dynamics (4) per interval k (see dynamics_residual.h):
-///   RNEA(q_k, v_k, (v_{k+1} − v_k)/dt) [+ friction] − S τ_k − Σ_s J_s(q_k)ᵀ F_s,k = 0,
+///   RNEA(q_k, v_k, a_k) [+ friction] − S τ_k − Σ_s J_s(q_k)ᵀ F_s,k = 0,
+/// all 18 rows, or (Rows::kJoints) only the 12 joint rows, when CentroidalMomentumConstraint
+/// stands for the base rows;
 /// with exact first derivatives: by hand (analytic_dynamics_jacobian.h, the default) or, as the
 /// reference, the RNEA part by AutoDiff over its 54 inputs and each foot's contact term by AutoDiff
 /// over its 21; −S τ_k exactly. With exact_hessian, also the Hessian of λᵀg per interval
@@ -25,6 +27,7 @@ namespace caper::opt {
 class FullBodyDynamicsConstraint final : public ConstraintSet {
  public:
   enum class JacobianMethod { kAnalytic, kAutoDiff };
+  enum class Rows { kAll, kJoints };
 
   struct Knot {
     int interval = 0;
@@ -36,7 +39,7 @@ class FullBodyDynamicsConstraint final : public ConstraintSet {
   FullBodyDynamicsConstraint(std::string name, std::vector<std::string> variable_sets,
                              std::shared_ptr<const FullBodyKnotData> data, std::vector<Knot> knots,
                              JacobianMethod method = JacobianMethod::kAnalytic,
-                             bool exact_hessian = false);
+                             bool exact_hessian = false, Rows rows = Rows::kAll);
 
   void Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_local,
                 Eigen::Ref<Eigen::VectorXd> g) const override;
@@ -55,11 +58,14 @@ class FullBodyDynamicsConstraint final : public ConstraintSet {
   void GatherRnea(const Eigen::Ref<const Eigen::VectorXd>& x, const Knot& knot) const;
   void GatherContact(const Eigen::Ref<const Eigen::VectorXd>& x, const Knot& knot, int s) const;
 
-  void AnalyticJacobian(const Eigen::Ref<const Eigen::VectorXd>& x_local,
-                        Eigen::Ref<Eigen::VectorXd> values) const;
+  void WriteJacobian(const Knot& knot, int j, bool analytic,
+                     const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Index& v,
+                     Eigen::Ref<Eigen::VectorXd> values) const;
 
   std::vector<Knot> knots_;
   JacobianMethod method_;
+  int first_row_;                   // 0, or 6 with Rows::kJoints
+  int rows_;                        // rows per interval, 18 − first_row_
   std::vector<int> contact_entry_;  // first ContactGeneralizedForce entry of each knot
   Rnea rnea_;
   Contact contact_;

@@ -20,6 +20,19 @@ enum class FullBodyInitialGuess {
   kLegInverseKinematics,
 };
 
+/// The six base rows of the dynamics (4) in the transcription.
+enum class FullBodyBaseDynamics {
+  /// The RNEA's base rows at (q_k, v_k, a_k), as the joint rows (the default).
+  kNewtonEuler,
+  /// The centroidal momentum balance over each interval (centroidal_momentum_residual.h): exact
+  /// momentum conservation in flight at the knots. Measured with world_frame_step on all eight
+  /// jumps (benchmarks/RESULTS.md, "Momentum-consistent transcription"): the plans' momentum is
+  /// what the plant then has (double barrel roll at lift-off: sideways 2 % instead of 30 % off),
+  /// but fewer jumps land (5 of 8 against 6), the double backflip does not converge in 1000
+  /// iterations, and the momentum rows' derivatives cost ~2x the dynamics'. Not the default.
+  kMomentumBalance,
+};
+
 /// Options of the full-body optimization (problem (5)); the weights, a, q_N^d and F_min come from
 /// the task's FullBodySettings.
 struct FullBodyOptions {
@@ -57,6 +70,12 @@ struct FullBodyOptions {
     return s;
   }();
   FullBodyInitialGuess initial_guess = FullBodyInitialGuess::kLegInverseKinematics;
+  FullBodyBaseDynamics base_dynamics = FullBodyBaseDynamics::kNewtonEuler;
+  /// The knot step of knot_step.h: false, the SE(3) exponential of the body twist with
+  /// a = (v_{k+1} − v_k)/dt; true, SO(3) × R³ with the base's linear velocity differenced in the
+  /// world frame (exact for a spinning body in free fall; measured together with
+  /// kMomentumBalance, see there).
+  bool world_frame_step = false;
   /// With kLegInverseKinematics: the stance forces from the reference's SRB forces (when it has
   /// them; in the friction pyramid and the normal-force bounds) and τ = −J_legᵀ F for the stance
   /// legs, instead of the weight share and τ = 0. Measured (Ipopt iterations, CPU s on the loaded

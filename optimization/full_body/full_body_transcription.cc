@@ -11,17 +11,20 @@
 #include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/center_of_mass.h"
+#include "models/multibody/centroidal.h"
 #include "models/multibody/configuration.h"
 #include "models/multibody/jacobian.h"
 #include "models/multibody/kinematics.h"
 #include "models/multibody/leg_inverse_kinematics.h"
 #include "models/multibody/rnea.h"
+#include "optimization/full_body/centroidal_momentum_constraint.h"
 #include "optimization/full_body/com_position.h"
 #include "optimization/full_body/contact_force_limits.h"
 #include "optimization/full_body/first_order_knot_set.h"
 #include "optimization/full_body/full_body_costs.h"
 #include "optimization/full_body/full_body_dynamics_constraint.h"
 #include "optimization/full_body/integration_residual.h"
+#include "optimization/full_body/knot_step.h"
 #include "optimization/full_body/link_geometry.h"
 #include "optimization/full_body/stance_foot_position.h"
 #include "optimization/full_body/timed_constraint_set.h"
@@ -127,6 +130,7 @@ void FullBodyTranscription::BuildSchedule(const FullBodyReference& reference) {
   FullBodyKnotData& d = *data_;
   d.model = &model_;
   d.dt = options_.dt;
+  d.world_frame_step = options_.world_frame_step;
   if (task_.full_body.joint_friction) {
     const a1::A1Parameters a1;
     d.joint_damping = a1.joint_damping;
@@ -319,10 +323,12 @@ void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& r
     q_init.segment<3>(18 * k + 3).setZero();
     q_init.segment<12>(18 * k + 6) = qk.tail(12);
   }
-  // Velocities: q_k = q_{k−1} ⊕ v_k dt (the integration residual's convention), v_0 = 0.
+  // Velocities: the step of knot_step.h from q_{k−1} to q_k (the integration residual's), v_0 = 0.
   v_init.head(18).setZero();
   for (int k = 1; k < n; ++k) {
-    v_init.segment<18>(18 * k) = multibody::Difference(model_, q[k - 1], q[k]) / options_.dt;
+    v_init.segment<18>(18 * k) =
+        (options_.world_frame_step ? KnotStepVelocity(q[k - 1], q[k], options_.dt, true)
+                                   : multibody::Difference(model_, q[k - 1], q[k]) / options_.dt);
   }
   // Optionally (FullBodyOptions::initial_forces_from_reference): the forces from the reference
   // (the SRB's at the interval's midpoint), inside the friction pyramid and the normal-force
@@ -377,9 +383,26 @@ void FullBodyTranscription::AddDynamics() {
     }
     knots.push_back(std::move(knot));
   }
+  const bool momentum = options_.base_dynamics == FullBodyBaseDynamics::kMomentumBalance;
+  if (momentum) {
+    if (options_.exact_hessian) {
+      throw std::invalid_argument(
+          "FullBodyTranscription: exact_hessian needs base_dynamics kNewtonEuler (the momentum "
+          "balance rows have no Hessian)");
+    }
+    std::vector<CentroidalMomentumConstraint::Knot> balance;
+    for (const auto& knot : knots) {
+      balance.push_back({knot.interval, knot.q, knot.v, q_index(knot.interval + 1), knot.v_next,
+                         knot.foot_frames, knot.forces});
+    }
+    wrap(std::make_unique<CentroidalMomentumConstraint>("fb_momentum", sets_, data_,
+                                                        std::move(balance)));
+  }
   wrap(std::make_unique<FullBodyDynamicsConstraint>(
       "fb_dynamics", sets_, data_, std::move(knots),
-      FullBodyDynamicsConstraint::JacobianMethod::kAnalytic, options_.exact_hessian));
+      FullBodyDynamicsConstraint::JacobianMethod::kAnalytic, options_.exact_hessian,
+      momentum ? FullBodyDynamicsConstraint::Rows::kJoints
+               : FullBodyDynamicsConstraint::Rows::kAll));
   // q_{k+1} = q_k ⊕ v_{k+1} dt.
   IntegrationResidual integration;
   integration.data = data_;
@@ -660,7 +683,8 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
     const Eigen::VectorXd q = plan.q.col(k);
     const Eigen::VectorXd v = plan.v.col(k);
     const Eigen::VectorXd v_next = plan.v.col(k + 1);
-    const Eigen::VectorXd a = (v_next - v) / options_.dt;
+    const Eigen::VectorXd a =
+        KnotAcceleration<double>(v, v_next, options_.dt, options_.world_frame_step);
     Eigen::VectorXd residual = multibody::Rnea(model_, work, q, v, a);
     residual.tail(12) -= plan.joint_torques.col(k);
     for (int i = 0; i < 12; ++i) {
@@ -675,8 +699,29 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
       residual -= jacobian.topRows<3>().transpose() *
                   plan.contact_forces.col(k).segment<3>(3 * static_cast<int>(f));
     }
+    if (options_.base_dynamics == FullBodyBaseDynamics::kMomentumBalance) {
+      // The base rows are the momentum balance: (h_{k+1} − h_k)/dt − m g − Σ_s wrench_s.
+      const Eigen::VectorXd q_next = plan.q.col(k + 1);
+      const multibody::Vector6<double> h = multibody::CentroidalMomentum(model_, work, q, v);
+      const Eigen::Vector3d com = work.com;
+      multibody::Vector6<double> balance =
+          (multibody::CentroidalMomentum(model_, work, q_next, v_next) - h) / options_.dt;
+      balance.head<3>() -= model_.TotalMass() * model_.gravity;
+      multibody::ForwardKinematics(model_, work, q);
+      multibody::UpdateFramePlacements(model_, work);
+      for (std::size_t f = 0; f < foot_frames_.size(); ++f) {
+        if (!InStance(k, static_cast<int>(f))) continue;
+        const Eigen::Vector3d force =
+            plan.contact_forces.col(k).segment<3>(3 * static_cast<int>(f));
+        balance.head<3>() -= force;
+        balance.tail<3>() -= (work.oMf[foot_frames_[f]].translation() - com).cross(force);
+      }
+      residual.head<6>() = balance;
+    }
     worst = std::max(worst, residual.lpNorm<Eigen::Infinity>());
-    const Eigen::VectorXd predicted = multibody::Integrate(model_, q, v_next, options_.dt);
+    const Eigen::VectorXd predicted = options_.world_frame_step
+                                          ? KnotStepConfiguration(q, v_next, options_.dt, true)
+                                          : multibody::Integrate(model_, q, v_next, options_.dt);
     worst = std::max(
         worst,
         multibody::Difference(model_, predicted, plan.q.col(k + 1)).lpNorm<Eigen::Infinity>());

@@ -78,9 +78,9 @@ class FullBodyTranscription {
   /// The plan the controllers consume, at x (τ at knot N repeats τ_{N−1}; forces at knot N are
   /// zero; posing_time = (N − a)·dt).
   JointPlan PlanFromSolution(const Eigen::VectorXd& x) const;
-  /// The worst residual of (4) and of the stance and integration conditions at x, recomputed in
-  /// double from the plan with the model's FrameJacobian and Integrate (independent of the
-  /// transcription's functors).
+  /// The worst residual of (4) (its base rows as the momentum balance with kMomentumBalance) and
+  /// of the integration step at x, recomputed in double from the plan with the model's RNEA,
+  /// FrameJacobian and CentroidalMomentum (independent of the transcription's functors).
   double MaxDynamicsResidual(const Eigen::VectorXd& x) const;
 
  private:

@@ -1,15 +1,16 @@
 #pragma once
 
-// The configuration update of the transcription, q_{k+1} = q_k ⊕ v_{k+1}·dt (the model's
-// Integrate: the SE(3) exponential of the body twist for the base, Euclidean for the joints),
-// in the knot coordinates of knot_configuration.h:
-//   p_{k+1} − p_k − R_k J_l(ω dt) ν dt = 0                       (base position, world),
+// The configuration update of the transcription, the step of knot_step.h (the base on SE(3), or
+// with world_frame_step on SO(3) × R³; the joints Euclidean), in the knot coordinates of
+// knot_configuration.h:
+//   p_{k+1} − p_k − R_k G(ω dt) ν dt = 0                         (base position, world),
 //   vee(skew(E)) = 0, E = Exp(−δ_{k+1}) · R_ref,k+1ᵀ R_ref,k · Exp(δ_k) · Exp(ω dt)   (orientation:
 //       the axis times sin of E's angle, zero at E = I; within one step |angle| << π, so this is
 //       the same condition as Log(E) = 0 with the same Jacobian there, and needs no atan2),
 //   q_j,k+1 − q_j,k − q̇_j,k+1 dt = 0,
-// with [ν; ω] the base part of v_{k+1} (body frame), R_k = R_ref,k Exp(δ_k) and J_l(φ) = J_r(−φ)
-// the left Jacobian of SO(3) (the translation part of the SE(3) exponential).
+// with [ν; ω] the base part of v_{k+1} (body frame), R_k = R_ref,k Exp(δ_k), and G = J_l = J_r(−·)
+// (the translation part of the SE(3) exponential) or, world-frame, G = Exp: R_k Exp(ω dt) = R_{k+1}
+// and the base moves by its world velocity R_{k+1} ν.
 // Inputs (54): [x_k (18); x_{k+1} (18); v_{k+1} (18)]. Output: 18. Second derivatives involve
 // only δ_k, δ_{k+1} and the base part [ν; ω] of v_{k+1}; p and the joints enter linearly
 // (PartialHessianKnotSet's kHessianInputs and kLinearInputs).
@@ -57,7 +58,10 @@ struct IntegrationResidual {
     const Eigen::Matrix<T, 3, 3> rk =
         data->reference_rotation[k].template cast<T>() * math::Exp(d0);
     y.template head<3>() =
-        p1 - p0 - rk * (math::RightJacobian(Eigen::Matrix<T, 3, 1>(-omega)) * nu);
+        p1 - p0 -
+        rk * ((data->world_frame_step ? math::Exp(omega)
+                                      : math::RightJacobian(Eigen::Matrix<T, 3, 1>(-omega))) *
+              nu);
     const Eigen::Matrix3d relative_ref =
         data->reference_rotation[k + 1].transpose() * data->reference_rotation[k];
     const Eigen::Matrix<T, 3, 3> relative = math::Exp(Eigen::Matrix<T, 3, 1>(-d1)) *

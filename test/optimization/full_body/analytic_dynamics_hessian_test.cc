@@ -13,10 +13,18 @@ namespace caper::opt {
 namespace {
 
 constexpr int kU = AnalyticDynamicsHessian::kDirections;
+constexpr int kKnotU = AnalyticDynamicsHessian::kKnotDirections;
 constexpr int kForceRow = kU + kFbVelocitySize;  // the first foot's force rows
 
+// The RNEA input of direction d of u = [δ; q_j; v_k; ω_{k+1}], and of Hessian row w (-1: u's
+// ω_{k+1} rows, which stay zero; ω_{k+1}'s rows are its v_{k+1} rows).
+int InputOfDirection(int d) {
+  return d < 15 ? 3 + d : d < kKnotU ? 18 + (d - 15) : 39 + (d - kKnotU);
+}
+int InputOfRow(int w) { return w < kKnotU ? 3 + w : w < kU ? -1 : 36 + (w - kU); }
+
 // λᵀ∂y/∂(input) of the residual RNEA [+ friction] − J_s(q)ᵀF for one stance foot, in the local
-// order [p (3); u (33); v_{k+1} (18); F (3)] (p first, for the check that it has no Hessian).
+// order of the RNEA inputs [p (3); δ; q_j; v_k; v_{k+1} (18)] and then F (3).
 Eigen::VectorXd ContractedGradient(const AnalyticDynamicsJacobian& jacobian, int foot_frame,
                                    const Eigen::Matrix<double, 54, 1>& in,
                                    const Eigen::Vector3d& force,
@@ -66,7 +74,7 @@ TEST(AnalyticDynamicsHessianTest, RowsMatchDifferencesOfTheAnalyticJacobian) {
     // Column d of the Hessian (direction u_d) and the rows of v_{k+1} and F against it.
     double worst = 0.0;
     for (int d = 0; d < kU; ++d) {
-      const int input = d < 15 ? 3 + d : 18 + (d - 15);
+      const int input = InputOfDirection(d);
       Eigen::Matrix<double, 54, 1> plus = in, minus = in;
       plus[input] += h;
       minus[input] -= h;
@@ -75,7 +83,9 @@ TEST(AnalyticDynamicsHessianTest, RowsMatchDifferencesOfTheAnalyticJacobian) {
                                  (2.0 * h);
       EXPECT_LT(fd.head<3>().cwiseAbs().maxCoeff(), 1e-5) << "p has a second derivative";
       for (int w = 0; w < kU + kFbVelocitySize; ++w) {
-        worst = std::max(worst, std::abs(rows(w, d) - fd[3 + w]) / (1.0 + std::abs(fd[3 + w])));
+        const int i = InputOfRow(w);
+        const double expected = i < 0 ? 0.0 : fd[i];
+        worst = std::max(worst, std::abs(rows(w, d) - expected) / (1.0 + std::abs(expected)));
       }
       for (int c = 0; c < 3; ++c) {
         const double e = std::abs(rows(kForceRow + c, d) - fd[54 + c]);
@@ -84,7 +94,7 @@ TEST(AnalyticDynamicsHessianTest, RowsMatchDifferencesOfTheAnalyticJacobian) {
     }
     EXPECT_LT(worst, 1e-5) << "trial " << trial;
     // The u block of a Hessian is symmetric (rows and columns come from different passes).
-    const Eigen::MatrixXd block = rows.topRows<kU>();
+    const Eigen::MatrixXd block = rows.topLeftCorner<kKnotU, kKnotU>();
     EXPECT_LT((block - block.transpose()).cwiseAbs().maxCoeff(), 1e-8);
 
     // The joint speeds of v_{k+1}: only the friction's diagonal (checked along each speed).
@@ -95,8 +105,8 @@ TEST(AnalyticDynamicsHessianTest, RowsMatchDifferencesOfTheAnalyticJacobian) {
       const Eigen::VectorXd fd = (ContractedGradient(jacobian, foot, plus, force, lambda) -
                                   ContractedGradient(jacobian, foot, minus, force, lambda)) /
                                  (2.0 * h);
-      EXPECT_NEAR(hessian.friction_diagonal()[i], fd[3 + kU + 6 + i],
-                  1e-5 * (1.0 + std::abs(fd[3 + kU + 6 + i])));
+      EXPECT_NEAR(hessian.friction_diagonal()[i], fd[36 + 6 + i],
+                  1e-5 * (1.0 + std::abs(fd[36 + 6 + i])));
       EXPECT_NE(hessian.friction_diagonal()[i], 0.0);
     }
   }

@@ -25,6 +25,7 @@ TEST(FullBodyExactHessianTest, VerticalHopSolvesToTheLimitedMemoryOptimum) {
   const FullBodyReference reference = HopReference(model, 0.16, 0.16);
   const FullBodyResult lbfgs = SolveFullBody(model, task, reference, options);
   options.exact_hessian = true;
+  options.base_dynamics = FullBodyBaseDynamics::kNewtonEuler;  // no Hessian of the momentum rows
   const FullBodyResult exact = SolveFullBody(model, task, reference, options);
   ASSERT_TRUE(lbfgs.ok()) << lbfgs.solver.backend_status;
   ASSERT_TRUE(exact.ok()) << ToString(exact.solver.status) << " " << exact.solver.backend_status

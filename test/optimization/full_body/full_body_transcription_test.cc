@@ -83,34 +83,67 @@ TEST(FullBodyTranscriptionTest, DerivativesOfTheClearanceRowsMatchAcrossAPlatfor
 
 // FullBodyOptions::exact_hessian: every block's λᵀ∇²g (and the costs' ∇²f) against central
 // differences of its exact first derivatives, at a random point with joint friction, the voltage
-// band and a platform edge under the front feet (so the terrain's second derivatives count).
+// band and a platform edge under the front feet (so the terrain's second derivatives count), for
+// both knot steps (knot_step.h: the world-frame one adds the Exp(ω dt) ν terms).
 TEST(FullBodyTranscriptionTest, ExactHessiansOfEveryBlockMatchFiniteDifferences) {
   const multibody::Model model = A1Model();
   JumpTask task = HopTask(2);
   task.full_body.joint_friction = true;
   task.platforms.push_back(
       {"box", Eigen::Vector3d(0.355, 0.0, 0.05), Eigen::Vector3d(0.4, 1.0, 0.1)});
+  for (const bool world_frame : {false, true}) {
+    SCOPED_TRACE(world_frame ? "world-frame step" : "SE(3) step");
+    FullBodyOptions options = ReducedOptions();
+    options.exact_hessian = true;
+    options.world_frame_step = world_frame;
+    options.voltage_envelope = true;
+    FullBodyTranscription t(model, task, HopReference(model, 0.06, 0.06), options);
+    const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
+    ASSERT_TRUE(t.program().HasExactHessian());
+    // Steps of 1e-5: the trunk rows (Σ u⁸, large away from the trunk) have Jacobian entries whose
+    // differences at 1e-6 carry ~1e-5 of roundoff (measured: the geometry Hessian's worst
+    // relative error 1.3e-5 at 1e-6, 2e-6 at 1e-5, 2e-4 at 1e-4).
+    const DerivativeCheckReport report = DerivativeChecker(1e-5).Check(t.program(), x);
+    std::vector<std::string> with_hessian;
+    for (const DerivativeCheckEntry& e : report.entries) {
+      if (e.kind == "hessian") with_hessian.push_back(e.block);
+    }
+    for (const char* block :
+         {"fb_dynamics", "fb_integration", "fb_stance_feet", "fb_initial_com", "fb_final_com",
+          "fb_friction", "fb_voltage", "fb_geometry", "fb_tracking", "fb_torque", "program"}) {
+      EXPECT_NE(std::find(with_hessian.begin(), with_hessian.end(), block), with_hessian.end())
+          << block;
+    }
+    EXPECT_TRUE(report.Passed(1e-5)) << report.ToString();
+  }
+}
+
+// The momentum-balance base rows with the world-frame step: first derivatives of every block
+// (fb_momentum included, fb_dynamics down to its joint rows); no Hessian for them, so asking for
+// one is refused.
+TEST(FullBodyTranscriptionTest, MomentumBalanceRowsHaveExactFirstDerivatives) {
+  const multibody::Model model = A1Model();
   FullBodyOptions options = ReducedOptions();
-  options.exact_hessian = true;
-  options.voltage_envelope = true;
-  FullBodyTranscription t(model, task, HopReference(model, 0.06, 0.06), options);
+  options.world_frame_step = true;
+  options.base_dynamics = FullBodyBaseDynamics::kMomentumBalance;
+  FullBodyTranscription t(model, HopTask(2), HopReference(model, 0.08, 0.08), options);
+  const auto size_of = [&t](const std::string& name) {
+    for (const auto& set : t.program().constraint_sets()) {
+      if (set->name() == name) return set->size();
+    }
+    return -1;
+  };
+  EXPECT_EQ(size_of("fb_momentum"), 6 * t.num_intervals());
+  EXPECT_EQ(size_of("fb_dynamics"), 12 * t.num_intervals());
   const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
-  ASSERT_TRUE(t.program().HasExactHessian());
-  // Steps of 1e-5: the trunk rows (Σ u⁸, large away from the trunk) have Jacobian entries whose
-  // differences at 1e-6 carry ~1e-5 of roundoff (measured: the geometry Hessian's worst relative
-  // error 1.3e-5 at 1e-6, 2e-6 at 1e-5, 2e-4 at 1e-4).
-  const DerivativeCheckReport report = DerivativeChecker(1e-5).Check(t.program(), x);
-  std::vector<std::string> with_hessian;
-  for (const DerivativeCheckEntry& e : report.entries) {
-    if (e.kind == "hessian") with_hessian.push_back(e.block);
-  }
-  for (const char* block :
-       {"fb_dynamics", "fb_integration", "fb_stance_feet", "fb_initial_com", "fb_final_com",
-        "fb_friction", "fb_voltage", "fb_geometry", "fb_tracking", "fb_torque", "program"}) {
-    EXPECT_NE(std::find(with_hessian.begin(), with_hessian.end(), block), with_hessian.end())
-        << block;
-  }
+  const DerivativeCheckReport report = DerivativeChecker(1e-6).Check(t.program(), x);
+  bool momentum_checked = false;
+  for (const DerivativeCheckEntry& e : report.entries) momentum_checked |= e.block == "fb_momentum";
+  EXPECT_TRUE(momentum_checked);
   EXPECT_TRUE(report.Passed(1e-5)) << report.ToString();
+  options.exact_hessian = true;
+  EXPECT_THROW(FullBodyTranscription(model, HopTask(2), HopReference(model, 0.08, 0.08), options),
+               std::invalid_argument);
 }
 
 // Without exact_hessian the nonlinear blocks have first derivatives only (Ipopt's L-BFGS).

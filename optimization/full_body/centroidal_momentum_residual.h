@@ -1,0 +1,76 @@
+#pragma once
+
+// The base rows of the dynamics (4) as the balance of the whole-body centroidal momentum
+// h = [linear; angular about the COM] (world axes) over one interval, an option of
+// FullBodyTranscription (FullBodyBaseDynamics::kMomentumBalance):
+//   (h(q_{k+1}, v_{k+1}) − h(q_k, v_k)) / dt − [m g; 0] − Σ_s [F_s; (p_s(q_k) − c(q_k)) × F_s] = 0.
+// The six base rows of the RNEA equal ḣ in the continuum, so this is (4) again as dt → 0; at
+// dt = 10 ms it is much closer to the plant. The RNEA rows evaluate the velocity products at
+// (q_k, v_k) alone, and a flip's last push (the roll rate 5 -> 17 rad/s in 40 ms, the legs at
+// 21 rad/s) then let the double barrel roll's plan keep its sideways momentum through 1.8 N·s of
+// its own lateral push and gain 9 % of roll momentum in free flight, which the plant did not do
+// (benchmarks/RESULTS.md). Differencing h itself is exact for any motion between the knots: only
+// the contact impulse is approximated (F_s held over the interval, its arm at q_k), and in flight
+// the momentum is conserved exactly at the knots. MomentumChangeResidual: inputs [x_k; v_k;
+// x_{k+1}; v_{k+1}] (72), output 6 (N, N·m), the first two terms. ContactWrench: inputs [x_k; F_s]
+// (21), output the wrench [F; (p_s − c) × F], with p_s the foot frame's origin (where the RNEA rows
+// apply F_s too).
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "models/multibody/center_of_mass.h"
+#include "models/multibody/centroidal.h"
+#include "optimization/full_body/dynamics_residual.h"
+
+namespace caper::opt {
+
+/// h(q_k, v_k) of one knot, a function of x_k (18 inputs) at the knot's velocity `*velocity`
+/// (∂h/∂v is the centroidal momentum matrix A_g(q_k), computed directly: AutoDiff over x_k only is
+/// a quarter of the cost of differentiating the interval's 72 inputs at once). The call's knot
+/// argument is the transcription knot k.
+struct KnotMomentum {
+  static constexpr int kInputSize = kFbKnotSize;
+  static constexpr int kOutputSize = 6;
+
+  std::shared_ptr<const FullBodyKnotData> data;
+  const Eigen::Matrix<double, kFbVelocitySize, 1>* velocity = nullptr;
+
+  template <class T>
+  void operator()(int k, const Eigen::Matrix<T, kInputSize, 1>& x,
+                  Eigen::Matrix<T, kOutputSize, 1>& y) const {
+    const multibody::Model& model = *data->model;
+    const multibody::VectorX<T> q = ConfigurationFromKnot<T>(data->reference_quaternion[k], x, 0);
+    const multibody::VectorX<T> v = velocity->template cast<T>();
+    y = multibody::CentroidalMomentum(model, FullBodyWorkspace<T>(model), q, v);
+  }
+};
+
+struct ContactWrench {
+  static constexpr int kInputSize = kFbKnotSize + 3;
+  static constexpr int kOutputSize = 6;
+
+  std::shared_ptr<const FullBodyKnotData> data;
+  std::vector<int> knots;        // per (knot, foot) entry
+  std::vector<int> foot_frames;  // per entry
+
+  template <class T>
+  void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
+                  Eigen::Matrix<T, kOutputSize, 1>& y) const {
+    const multibody::Model& model = *data->model;
+    const multibody::VectorX<T> q =
+        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
+    const Eigen::Matrix<T, 3, 1> com = multibody::CenterOfMass(model, work, q);  // runs the FK
+    const multibody::Frame& frame = model.frames[foot_frames[j]];
+    const Eigen::Matrix<T, 3, 1> foot =
+        work.oMi[frame.body].ActPoint(frame.placement.translation().template cast<T>());
+    const Eigen::Matrix<T, 3, 1> force = x.template segment<3>(kFbKnotSize);
+    y.template head<3>() = force;
+    y.template tail<3>() = (foot - com).cross(force);
+  }
+};
+
+}  // namespace caper::opt
