@@ -34,6 +34,14 @@ void MultibodyPlantConfig::Validate() const {
         "MultibodyPlantConfig: quaternion_stabilization must be >= 0 and finite, not " +
         std::to_string(quaternion_stabilization));
   }
+  for (const auto& [name, value] :
+       {std::pair<const char*, double>{"joint_limit_stiffness", joint_limit_stiffness},
+        {"joint_limit_damping", joint_limit_damping}}) {
+    if (!(value >= 0) || !std::isfinite(value)) {
+      throw std::invalid_argument(std::string("MultibodyPlantConfig: ") + name +
+                                  " must be >= 0 and finite, not " + std::to_string(value));
+    }
+  }
   if (speed_dependent_limits) actuator.TorqueRangeAt(0.0);  // throws on invalid numbers
 }
 
@@ -231,8 +239,10 @@ void MultibodyPlant::CalcContactResults(const MultibodyPlantConfig& config,
 
 void MultibodyPlant::CalcJointTorques(const MultibodyPlantConfig& config,
                                       const Eigen::VectorXd& tau,
+                                      const Eigen::Ref<const Eigen::VectorXd>& joint_positions,
                                       const Eigen::Ref<const Eigen::VectorXd>& joint_velocities,
                                       Eigen::Ref<Eigen::VectorXd> tau_joint) const {
+  const int q_offset = model_.nq - model_.nv;  // the free joint's quaternion has one more
   const double eps = config.joint_friction_regularization;
   for (int j = 0; j < num_actuators_; ++j) {
     const int iv = first_actuated_v_ + j;
@@ -248,6 +258,14 @@ void MultibodyPlant::CalcJointTorques(const MultibodyPlantConfig& config,
     }
     if (config.joint_damping) t -= model_.damping[iv] * qd;
     if (config.joint_friction) t -= model_.friction[iv] * qd / std::sqrt(qd * qd + eps * eps);
+    if (config.joint_limits) {
+      const double q = joint_positions[j];
+      const double lower = model_.lower_position_limit[iv + q_offset];
+      const double upper = model_.upper_position_limit[iv + q_offset];
+      const double k = config.joint_limit_stiffness, d = config.joint_limit_damping;
+      if (q > upper) t += std::min(0.0, -k * (q - upper) - d * qd);
+      if (q < lower) t += std::max(0.0, -k * (q - lower) - d * qd);
+    }
     tau_joint[j] = t;
   }
 }
@@ -296,7 +314,8 @@ void MultibodyPlant::DoCalcTimeDerivatives(const Context& context,
   }
 
   tau_full_.head(first_actuated_v_).setZero();
-  CalcJointTorques(config, tau, v_.tail(num_actuators_), tau_full_.tail(num_actuators_));
+  CalcJointTorques(config, tau, q_.tail(num_actuators_), v_.tail(num_actuators_),
+                   tau_full_.tail(num_actuators_));
 
   if (config.gravity) {
     derivatives.tail(nv) = multibody::Aba(model_, data_, q_, v_, tau_full_, fext_);

@@ -51,6 +51,12 @@ struct MultibodyPlantConfig {
   /// allows.
   bool speed_dependent_limits = false;
   a1::ActuatorModel actuator;
+  /// Joint stops at the URDF's position limits (the A1's calf cannot fold past −2.70 rad): beyond
+  /// a limit the joint feels τ = −k (q − q_limit) − d q̇, never pulling it back past the limit.
+  /// Infinite limits have no stop.
+  bool joint_limits = true;
+  double joint_limit_stiffness = 1000.0;  ///< k (N·m/rad or N/m)
+  double joint_limit_damping = 10.0;      ///< d (N·m·s/rad or N·s/m)
   /// Use the model's gravity (Model::gravity, m/s²); false: no gravity.
   bool gravity = true;
   /// Gain λ (1/s) of the quaternion-norm stabilization term λ(1 − |quat|²)·quat in the free
@@ -158,9 +164,10 @@ class MultibodyPlant final : public LeafSystem {
   void CalcContactResults(const MultibodyPlantConfig& config, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& v, PlantContactResults* results) const;
 
-  /// The joint torque after the limits, damping and friction, τ_joint above (size
-  /// num_actuators), for joint speeds `joint_velocities`.
+  /// The joint torque after the limits, damping, friction and joint stops, τ_joint above (size
+  /// num_actuators), at joint positions `joint_positions` and speeds `joint_velocities`.
   void CalcJointTorques(const MultibodyPlantConfig& config, const Eigen::VectorXd& tau,
+                        const Eigen::Ref<const Eigen::VectorXd>& joint_positions,
                         const Eigen::Ref<const Eigen::VectorXd>& joint_velocities,
                         Eigen::Ref<Eigen::VectorXd> tau_joint) const;
 

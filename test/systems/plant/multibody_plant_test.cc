@@ -163,6 +163,7 @@ TEST(MultibodyPlant, FreeFlyingA1ConservesMomentumAndEnergy) {
   config.gravity = false;
   config.joint_damping = false;
   config.joint_friction = false;
+  config.joint_limits = false;  // the joints pass their limits within the second; stops damp
   config.contact_points.feet = config.contact_points.knees = false;
   config.contact_points.trunk_corners = false;
   const std::unique_ptr<MultibodyPlant> plant = MakeA1Plant(contact::Terrain(), config);
@@ -204,7 +205,9 @@ TEST(MultibodyPlant, JointTorqueLawSaturatesDampsAndRubs) {
   qd[0] = 2.0;
   qd[1] = -0.005;
   VectorXd out(12);
-  plant->CalcJointTorques(config, tau, qd, out);
+  const VectorXd q = plant->model().lower_position_limit.tail(12) * 0.5 +
+                     plant->model().upper_position_limit.tail(12) * 0.5;  // inside the limits
+  plant->CalcJointTorques(config, tau, q, qd, out);
   const double eps = config.joint_friction_regularization;
   EXPECT_NEAR(out[0], 33.5 - 0.01 * 2.0 - 0.2 * 2.0 / std::sqrt(4.0 + eps * eps), 1e-12);
   EXPECT_NEAR(out[1], -5.0 + 0.01 * 0.005 + 0.2 * 0.005 / std::sqrt(0.005 * 0.005 + eps * eps),
@@ -214,17 +217,48 @@ TEST(MultibodyPlant, JointTorqueLawSaturatesDampsAndRubs) {
   config.joint_damping = config.joint_friction = false;
   config.speed_dependent_limits = true;
   qd[0] = 15.0;  // above the ~9.9 rad/s where the voltage bound drops below the gearbox cap
-  plant->CalcJointTorques(config, tau, qd, out);
+  plant->CalcJointTorques(config, tau, q, qd, out);
   EXPECT_NEAR(out[0], config.actuator.TorqueLimit(15.0), 1e-12);
   EXPECT_LT(out[0], 33.5);
   qd[0] = 40.0;  // beyond what the motor can follow: the strongest braking the cap allows
-  plant->CalcJointTorques(config, tau, qd, out);
+  plant->CalcJointTorques(config, tau, q, qd, out);
   EXPECT_EQ(out[0], -33.5);
 
   config.effort_limits = false;
   config.speed_dependent_limits = false;
-  plant->CalcJointTorques(config, tau, qd, out);
+  plant->CalcJointTorques(config, tau, q, qd, out);
   EXPECT_EQ(out[0], 100.0);
+}
+
+// The joint stops: a spring-damper beyond the URDF limits that pushes back and never pulls.
+TEST(MultibodyPlant, JointStopsPushBackBeyondTheLimitsOnly) {
+  const std::unique_ptr<MultibodyPlant> plant = MakeA1Plant();
+  MultibodyPlantConfig config = plant->default_config();
+  config.joint_damping = config.joint_friction = false;
+  const VectorXd lower = plant->model().lower_position_limit.tail(12);
+  const VectorXd upper = plant->model().upper_position_limit.tail(12);
+  const double k = config.joint_limit_stiffness, d = config.joint_limit_damping;
+  const VectorXd tau = VectorXd::Zero(12);
+  VectorXd q = 0.5 * (lower + upper), qd = VectorXd::Zero(12), out(12);
+  q[2] = lower[2] - 0.02;  // FR calf folded 0.02 rad past its limit, still folding at 1 rad/s
+  qd[2] = -1.0;
+  q[5] = upper[5] + 0.01;  // FL calf 0.01 rad past its upper limit, leaving it fast: no pull
+  qd[5] = -5.0;
+  q[1] = upper[1] - 0.01;  // FR thigh inside, moving: nothing
+  qd[1] = 3.0;
+  plant->CalcJointTorques(config, tau, q, qd, out);
+  EXPECT_NEAR(out[2], k * 0.02 + d * 1.0, 1e-9);
+  EXPECT_EQ(out[5], 0.0);
+  EXPECT_EQ(out[1], 0.0);
+  q[5] = upper[5] + 0.01;
+  qd[5] = 0.0;
+  plant->CalcJointTorques(config, tau, q, qd, out);
+  EXPECT_NEAR(out[5], -k * 0.01, 1e-9);
+  config.joint_limits = false;
+  plant->CalcJointTorques(config, tau, q, qd, out);
+  EXPECT_EQ(out[2], 0.0);
+  config.joint_limit_stiffness = -1.0;
+  EXPECT_THROW(config.Validate(), std::invalid_argument);
 }
 
 TEST(MultibodyPlant, A1PortsContactPointsAndJointOrder) {
