@@ -26,10 +26,11 @@ enum class FullBodyBaseDynamics {
   kNewtonEuler,
   /// The centroidal momentum balance over each interval (centroidal_momentum_residual.h): exact
   /// momentum conservation in flight at the knots. Measured with world_frame_step on all eight
-  /// jumps (benchmarks/RESULTS.md, "Momentum-consistent transcription"): the plans' momentum is
-  /// what the plant then has (double barrel roll at lift-off: sideways 2 % instead of 30 % off),
-  /// but fewer jumps land (5 of 8 against 6), the double backflip does not converge in 1000
-  /// iterations, and the momentum rows' derivatives cost ~2x the dynamics'. Not the default.
+  /// jumps (benchmarks/RESULTS.md, "The double barrel roll's sideways impulse"): the plans'
+  /// momentum is what the plant then has (double barrel roll at lift-off: sideways 2 % off instead
+  /// of 50 %), but fewer jumps land (5 of 8 against 6), the double backflip does not converge in
+  /// 1000 iterations, and the derivatives cost ~3x (lateral_jump: 32 against 11 ms per
+  /// iteration). Not the default.
   kMomentumBalance,
 };
 
