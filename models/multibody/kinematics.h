@@ -116,6 +116,15 @@ void UpdateFramePlacements(const Model& model, DataTpl<T>& data) {
   }
 }
 
+/// The world position of one frame's origin (after ForwardKinematics): UpdateFramePlacement's
+/// translation without its rotation product (what per-knot AutoDiff functors need).
+template <typename T>
+Vector3<T> FramePosition(const Model& model, const DataTpl<T>& data, int frame_id) {
+  const Frame& frame = model.frames[frame_id];
+  const Vector3<T> offset = frame.placement.translation().template cast<T>();
+  return frame.body > 0 ? data.oMi[frame.body].ActPoint(offset) : offset;
+}
+
 /// The world placement of one frame (after ForwardKinematics), also stored in data.oMf.
 template <typename T>
 const SE3Tpl<T>& UpdateFramePlacement(const Model& model, DataTpl<T>& data, int frame_id) {

@@ -3,22 +3,6 @@
 #include <utility>
 
 namespace caper::opt {
-namespace {
-
-ContactWrench MakeWrench(std::shared_ptr<const FullBodyKnotData> data,
-                         const std::vector<CentroidalMomentumConstraint::Knot>& knots) {
-  ContactWrench f;
-  f.data = std::move(data);
-  for (const auto& k : knots) {
-    for (const int frame : k.foot_frames) {
-      f.knots.push_back(k.interval);
-      f.foot_frames.push_back(frame);
-    }
-  }
-  return f;
-}
-
-}  // namespace
 
 CentroidalMomentumConstraint::CentroidalMomentumConstraint(
     std::string name, std::vector<std::string> variable_sets,
@@ -27,7 +11,7 @@ CentroidalMomentumConstraint::CentroidalMomentumConstraint(
       data_(data),
       knots_(std::move(knots)),
       momentum_(KnotMomentum{data, &velocity_}),
-      wrench_(MakeWrench(data, knots_)),
+      wrench_(PerStanceFoot<ContactWrench>(data, knots_)),
       work_(*data->model) {
   int entry = 0;
   for (const Knot& k : knots_) {

@@ -63,9 +63,7 @@ struct ContactWrench {
         ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     const Eigen::Matrix<T, 3, 1> com = multibody::CenterOfMass(model, work, q);  // runs the FK
-    const multibody::Frame& frame = model.frames[foot_frames[j]];
-    const Eigen::Matrix<T, 3, 1> foot =
-        work.oMi[frame.body].ActPoint(frame.placement.translation().template cast<T>());
+    const Eigen::Matrix<T, 3, 1> foot = multibody::FramePosition(model, work, foot_frames[j]);
     const Eigen::Matrix<T, 3, 1> force = x.template segment<3>(kFbKnotSize);
     y.template head<3>() = force;
     y.template tail<3>() = (foot - com).cross(force);

@@ -24,6 +24,7 @@
 // speed.
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -82,6 +83,21 @@ struct InverseDynamicsResidual {
   }
 };
 
+/// A per-(knot, stance foot) functor (ContactGeneralizedForce, ContactWrench) for `knots`, any
+/// sequence of items with `interval` and `foot_frames`: one entry per stance foot, knot by knot.
+template <class Functor, class Knots>
+Functor PerStanceFoot(std::shared_ptr<const FullBodyKnotData> data, const Knots& knots) {
+  Functor f;
+  f.data = std::move(data);
+  for (const auto& k : knots) {
+    for (const int frame : k.foot_frames) {
+      f.knots.push_back(k.interval);
+      f.foot_frames.push_back(frame);
+    }
+  }
+  return f;
+}
+
 /// J_s(q_k)ᵀ F of one foot, inputs [x_k (18); F (3, world)], output 18 (see the header comment).
 struct ContactGeneralizedForce {
   static constexpr int kInputSize = kFbKnotSize + 3;
@@ -101,8 +117,7 @@ struct ContactGeneralizedForce {
     multibody::ForwardKinematics(model, work, q);
     const Eigen::Matrix<T, 3, 1> force = x.template segment<3>(kFbKnotSize);
     const multibody::Frame& frame = model.frames[foot_frames[j]];
-    const Eigen::Matrix<T, 3, 1> foot =
-        work.oMi[frame.body].ActPoint(frame.placement.translation().template cast<T>());
+    const Eigen::Matrix<T, 3, 1> foot = multibody::FramePosition(model, work, foot_frames[j]);
     y.setZero();
     for (const int b : model.support[frame.body]) {
       const int iv = model.idx_v[b];

@@ -14,19 +14,6 @@ InverseDynamicsResidual MakeRnea(std::shared_ptr<const FullBodyKnotData> data,
   return f;
 }
 
-ContactGeneralizedForce MakeContact(std::shared_ptr<const FullBodyKnotData> data,
-                                    const std::vector<FullBodyDynamicsConstraint::Knot>& knots) {
-  ContactGeneralizedForce f;
-  f.data = std::move(data);
-  for (const auto& k : knots) {
-    for (const int frame : k.foot_frames) {
-      f.knots.push_back(k.interval);
-      f.foot_frames.push_back(frame);
-    }
-  }
-  return f;
-}
-
 }  // namespace
 
 FullBodyDynamicsConstraint::FullBodyDynamicsConstraint(std::string name,
@@ -43,7 +30,7 @@ FullBodyDynamicsConstraint::FullBodyDynamicsConstraint(std::string name,
       first_row_(rows == Rows::kAll ? 0 : 6),
       rows_(18 - first_row_),
       rnea_(MakeRnea(data, knots_)),
-      contact_(MakeContact(data, knots_)),
+      contact_(PerStanceFoot<ContactGeneralizedForce>(data, knots_)),
       analytic_(data),
       exact_hessian_(exact_hessian),
       hessian_(exact_hessian ? std::make_unique<AnalyticDynamicsHessian>(data) : nullptr) {

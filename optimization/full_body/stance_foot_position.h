@@ -32,8 +32,7 @@ struct StanceFootPosition {
         ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     multibody::ForwardKinematics(model, work, q);
-    const multibody::Frame& frame = model.frames[foot_frames[j]];
-    y = work.oMi[frame.body].ActPoint(frame.placement.translation().template cast<T>());
+    y = multibody::FramePosition(model, work, foot_frames[j]);
   }
 };
 
