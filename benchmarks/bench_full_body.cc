@@ -6,12 +6,14 @@
 //
 //   bench_full_body [--dt SECONDS] [--cap SECONDS] [--max-iterations N] [--ipopt NAME=VALUE]
 //                   [--ipopt-int NAME=VALUE] [--ipopt-str NAME=VALUE]
-//                   [--guess leg_ik|leg_ik_joints|final_joints] [--exact-hessian|--lbfgs]
+//                   [--scales Q,V,TAU,F] [--guess leg_ik|leg_ik_joints|final_joints]
+//                   [--exact-hessian|--lbfgs]
 //                   [--block-times] [--verbose] [TASK...]
 //
 // --exact-hessian / --lbfgs: FullBodyOptions::exact_hessian on / off (default: the options').
 // --block-times: no solve; per block of the exact-Hessian transcription, the time of one
 // Jacobian (gradient) and one Hessian evaluation at the initial guess (λ = 1, mean of 5).
+// --scales: FullBodyOptions::variable_scales (configuration, velocity, torque, force).
 // --guess: FullBodyOptions::initial_guess (leg_ik: kLegInverseKinematics, leg_ik_joints: the same
 // with initial_forces_from_reference off, final_joints: kFinalJoints; default: the options').
 
@@ -106,6 +108,13 @@ int main(int argc, char** argv) {
       const std::string option = argv[++i];
       const size_t eq = option.find('=');
       options.solver.string_options[option.substr(0, eq)] = option.substr(eq + 1);
+    } else if (arg == "--scales" && i + 1 < argc) {  // CONFIGURATION,VELOCITY,TORQUE,FORCE
+      caper::opt::FullBodyVariableScales& s = options.variable_scales;
+      if (std::sscanf(argv[++i], "%lf,%lf,%lf,%lf", &s.configuration, &s.velocity, &s.torque,
+                      &s.force) != 4) {
+        std::fprintf(stderr, "bench_full_body: --scales needs four numbers, e.g. 1,10,10,100\n");
+        return 2;
+      }
     } else if (arg == "--guess" && i + 1 < argc) {
       const std::string guess = argv[++i];
       if (guess == "leg_ik") {

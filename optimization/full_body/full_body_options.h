@@ -34,6 +34,19 @@ enum class FullBodyBaseDynamics {
   kMomentumBalance,
 };
 
+/// Typical magnitudes of the full-body decision variables (VariableSet::SetScale): Ipopt then
+/// steps in, and builds its L-BFGS model of, the variables divided by these. Unscaled, a force
+/// of ~100 N and a joint angle of ~1 rad look alike to the initial L-BFGS matrix σI, and most
+/// iterations go to learning the difference. Measured (RESULTS.md, "Variable scaling"): all ones
+/// against these, Ipopt iterations lateral_jump 154 -> 62, forward_jump 290 -> 94,
+/// spin_jump_90 345 -> 130.
+struct FullBodyVariableScales {
+  double configuration = 1.0;  // rad, m
+  double velocity = 10.0;      // rad/s, m/s
+  double torque = 10.0;        // N·m
+  double force = 100.0;        // N
+};
+
 /// Options of the full-body optimization (problem (5)); the weights, a, q_N^d and F_min come from
 /// the task's FullBodySettings.
 struct FullBodyOptions {
@@ -70,6 +83,7 @@ struct FullBodyOptions {
     s.int_options["acceptable_iter"] = 5;
     return s;
   }();
+  FullBodyVariableScales variable_scales;
   FullBodyInitialGuess initial_guess = FullBodyInitialGuess::kLegInverseKinematics;
   FullBodyBaseDynamics base_dynamics = FullBodyBaseDynamics::kNewtonEuler;
   /// The knot step of knot_step.h: false, the SE(3) exponential of the body twist with

@@ -246,11 +246,16 @@ void FullBodyTranscription::AddVariables(const FullBodyReference& reference) {
   if (options_.initial_guess == FullBodyInitialGuess::kLegInverseKinematics) {
     LegInverseKinematicsGuess(reference, q_init, v_init, tau_init, f_init);
   }
-  program_.AddVariableSet(VariableSet("fb_q", q_lo, q_hi, q_init.cwiseMax(q_lo).cwiseMin(q_hi)));
-  program_.AddVariableSet(VariableSet("fb_v", v_lo, v_hi, v_init.cwiseMax(v_lo).cwiseMin(v_hi)));
-  program_.AddVariableSet(
-      VariableSet("fb_tau", -tau_max, tau_max, tau_init.cwiseMax(-tau_max).cwiseMin(tau_max)));
-  program_.AddVariableSet(VariableSet("fb_force", f_lo, f_hi, f_init));
+  const FullBodyVariableScales& scales = options_.variable_scales;
+  program_.AddVariableSet(VariableSet("fb_q", q_lo, q_hi, q_init.cwiseMax(q_lo).cwiseMin(q_hi)))
+      .SetScale(scales.configuration);
+  program_.AddVariableSet(VariableSet("fb_v", v_lo, v_hi, v_init.cwiseMax(v_lo).cwiseMin(v_hi)))
+      .SetScale(scales.velocity);
+  program_
+      .AddVariableSet(
+          VariableSet("fb_tau", -tau_max, tau_max, tau_init.cwiseMax(-tau_max).cwiseMin(tau_max)))
+      .SetScale(scales.torque);
+  program_.AddVariableSet(VariableSet("fb_force", f_lo, f_hi, f_init)).SetScale(scales.force);
 }
 
 void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& reference,

@@ -134,6 +134,42 @@ class ProgramTnlp final : public Ipopt::TNLP {
     return options_.iteration_callback({iter, obj_value, inf_pr, inf_du});
   }
 
+  // With VariableSet scales (IpoptSolver::Solve then sets nlp_scaling_method user-scaling):
+  // Ipopt works with x / scale. Its gradient-based rule for the objective and the constraint
+  // rows (scale a function down so that its largest derivative is nlp_scaling_max_gradient at
+  // the starting point) is computed here with respect to the scaled variables, because Ipopt
+  // 3.11 applies either the user's scaling or its own, not both.
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                              bool& use_g_scaling, Index m, Number* g_scaling) override {
+    const Eigen::VectorXd scales = program_.VariableScales();
+    use_x_scaling = true;
+    Map(x_scaling, n) = scales.cwiseInverse();
+    const Eigen::VectorXd x0 =
+        options_.warm_start != nullptr ? options_.warm_start->x : program_.InitialValues();
+    auto down_to = [&](double largest) {
+      return largest > max_gradient_ ? std::max(max_gradient_ / largest, min_scaling_) : 1.0;
+    };
+    Eigen::VectorXd gradient(n);
+    program_.EvaluateCostGradient(x0, gradient);
+    obj_scaling = down_to(gradient.cwiseProduct(scales).lpNorm<Eigen::Infinity>());
+    const SparsityPattern& pattern = program_.jacobian_pattern();
+    Eigen::VectorXd jacobian(static_cast<Eigen::Index>(pattern.size()));
+    program_.EvaluateJacobian(x0, jacobian);
+    Eigen::VectorXd largest = Eigen::VectorXd::Zero(m);
+    for (size_t k = 0; k < pattern.size(); ++k) {
+      const double d = std::abs(jacobian[static_cast<Eigen::Index>(k)] * scales[pattern[k].col]);
+      largest[pattern[k].row] = std::max(largest[pattern[k].row], d);
+    }
+    use_g_scaling = true;
+    for (Index i = 0; i < m; ++i) g_scaling[i] = down_to(largest[i]);
+    return true;
+  }
+
+  void SetGradientScalingRule(double max_gradient, double min_scaling) {
+    max_gradient_ = max_gradient;
+    min_scaling_ = min_scaling;
+  }
+
   bool finalized() const { return finalized_; }
 
  private:
@@ -142,6 +178,8 @@ class ProgramTnlp final : public Ipopt::TNLP {
   bool exact_hessian_;
   SolverResult& result_;
   bool finalized_ = false;
+  double max_gradient_ = 100.0;  // Ipopt's nlp_scaling_max_gradient default
+  double min_scaling_ = 1e-8;    // Ipopt's nlp_scaling_min_value default
 };
 
 const char* IpoptStatusName(Ipopt::ApplicationReturnStatus status) {
@@ -266,6 +304,8 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
   SetOption(*app, "constr_viol_tol", 0.5 * options.constraint_tolerance);
   if (options.max_wall_time_s > 0.0) SetOption(*app, "max_cpu_time", options.max_wall_time_s);
   if (!exact_hessian) SetOption(*app, "hessian_approximation", std::string("limited-memory"));
+  const bool scaled = (program.VariableScales().array() != 1.0).any();
+  if (scaled) SetOption(*app, "nlp_scaling_method", std::string("user-scaling"));
   if (options.warm_start != nullptr) {
     SetOption(*app, "warm_start_init_point", std::string("yes"));
     SetOption(*app, "warm_start_bound_push", 1e-9);
@@ -281,6 +321,10 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
   bool finalized = false;
   if (status == Ipopt::Solve_Succeeded) {
     Ipopt::SmartPtr<ProgramTnlp> tnlp = new ProgramTnlp(program, options, exact_hessian, result);
+    double max_gradient = 100.0, min_scaling = 1e-8;
+    app->Options()->GetNumericValue("nlp_scaling_max_gradient", max_gradient, "");
+    app->Options()->GetNumericValue("nlp_scaling_min_value", min_scaling, "");
+    tnlp->SetGradientScalingRule(max_gradient, min_scaling);
     status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(tnlp)));
     finalized = tnlp->finalized();
   }

@@ -13,6 +13,11 @@ namespace caper::opt {
 /// small bound pushes, and hands Ipopt the previous x, λ, z_L and z_U. The pass-through maps
 /// are applied last, so they win. The banner is suppressed (`sb yes`).
 ///
+/// Variable scales (VariableSet::scale, any ≠ 1) set `nlp_scaling_method user-scaling`: Ipopt
+/// works with x / scale, and the objective and each constraint row get Ipopt's gradient rule
+/// (scaled down so that the largest derivative with respect to the scaled variables at the
+/// starting point is `nlp_scaling_max_gradient`, floored at `nlp_scaling_min_value`).
+///
 /// The iteration callback receives Ipopt's iteration number, objective and the primal and dual
 /// infeasibility (intermediate_callback); returning false stops with kUserStop.
 class IpoptSolver final : public Solver {

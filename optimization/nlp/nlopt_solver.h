@@ -17,7 +17,8 @@ namespace caper::opt {
 /// ftol_abs, xtol_rel, xtol_abs, stopval, maxtime, initial_step; int_options maxeval,
 /// vector_storage; no string options. The iteration callback runs after every gradient
 /// evaluation. NLopt provides no multipliers: those fields stay empty. NLopt does not detect
-/// infeasibility: a run that ends with violated constraints is reported kInfeasible.
+/// infeasibility: a run that ends with violated constraints is reported kInfeasible. Variable
+/// scales (VariableSet::scale) are ignored.
 class NloptSolver final : public Solver {
  public:
   /// Throws std::invalid_argument if the algorithm is not a gradient-based local one that

@@ -204,17 +204,21 @@ int Program::ConstraintOffset(const std::string& name) const {
   throw std::invalid_argument("program: no constraint set named '" + name + "'");
 }
 
-Eigen::VectorXd Program::InitialValues() const {
+Eigen::VectorXd Program::Stacked(const Eigen::VectorXd& (VariableSet::*field)() const) const {
   Eigen::Index n = 0;
   for (const auto& v : variables_) n += v->size();
   Eigen::VectorXd x(n);
   n = 0;
   for (const auto& v : variables_) {
-    x.segment(n, v->size()) = v->initial();
+    x.segment(n, v->size()) = ((*v).*field)();
     n += v->size();
   }
   return x;
 }
+
+Eigen::VectorXd Program::InitialValues() const { return Stacked(&VariableSet::initial); }
+
+Eigen::VectorXd Program::VariableScales() const { return Stacked(&VariableSet::scale); }
 
 void Program::SetInitialValues(const Eigen::VectorXd& x) {
   Eigen::Index n = 0;

@@ -83,6 +83,8 @@ class Program {
   const Eigen::VectorXd& constraint_upper() const { return g_upper_; }
   /// The stacked initial guesses of the variable sets.
   Eigen::VectorXd InitialValues() const;
+  /// The stacked typical magnitudes of the variable sets (VariableSet::scale).
+  Eigen::VectorXd VariableScales() const;
   /// Writes x back into the variable sets' initial guesses (e.g. to warm start a later solve).
   void SetInitialValues(const Eigen::VectorXd& x);
   /// The part of x that belongs to the named variable set.
@@ -136,6 +138,8 @@ class Program {
     int hessian_offset = 0, hessian_count = 0;
   };
 
+  // One field of every variable set, stacked in x's order.
+  Eigen::VectorXd Stacked(const Eigen::VectorXd& (VariableSet::*field)() const) const;
   void AddConstraintSetImpl(std::unique_ptr<ConstraintSet> set);
   void AddCostTermImpl(std::unique_ptr<CostTerm> term);
   Layout MakeLayout(const std::string& block, const std::vector<std::string>& sets) const;

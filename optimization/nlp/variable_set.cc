@@ -19,6 +19,7 @@ VariableSet::VariableSet(std::string name, int size) : name_(std::move(name)) {
   lower_ = Eigen::VectorXd::Constant(size, -kInf);
   upper_ = Eigen::VectorXd::Constant(size, kInf);
   initial_ = Eigen::VectorXd::Zero(size);
+  scale_ = Eigen::VectorXd::Ones(size);
   Validate();
 }
 
@@ -27,7 +28,8 @@ VariableSet::VariableSet(std::string name, Eigen::VectorXd lower, Eigen::VectorX
     : name_(std::move(name)),
       lower_(std::move(lower)),
       upper_(std::move(upper)),
-      initial_(std::move(initial)) {
+      initial_(std::move(initial)),
+      scale_(Eigen::VectorXd::Ones(lower_.size())) {
   Validate();
 }
 
@@ -46,10 +48,7 @@ void VariableSet::SetBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd&
 }
 
 void VariableSet::SetBounds(int index, double lower, double upper) {
-  if (index < 0 || index >= size()) {
-    throw std::invalid_argument("variable set '" + name_ + "': index " + std::to_string(index) +
-                                " out of range [0, " + std::to_string(size()) + ")");
-  }
+  CheckIndex(index);
   if (std::isnan(lower) || std::isnan(upper) || lower > upper) {
     throw std::invalid_argument("variable set '" + name_ + "': bounds of variable " +
                                 std::to_string(index) + " are invalid (lower " +
@@ -72,6 +71,31 @@ void VariableSet::SetInitial(const Eigen::VectorXd& initial) {
     }
   }
   initial_ = initial;
+}
+
+void VariableSet::SetScale(double scale) {
+  if (!std::isfinite(scale) || scale <= 0.0) {
+    throw std::invalid_argument("variable set '" + name_ + "': scale " + std::to_string(scale) +
+                                " is not a positive finite number");
+  }
+  scale_.setConstant(scale);
+}
+
+void VariableSet::SetScale(int index, double scale) {
+  CheckIndex(index);
+  if (!std::isfinite(scale) || scale <= 0.0) {
+    throw std::invalid_argument("variable set '" + name_ + "': scale " + std::to_string(scale) +
+                                " of variable " + std::to_string(index) +
+                                " is not a positive finite number");
+  }
+  scale_[index] = scale;
+}
+
+void VariableSet::CheckIndex(int index) const {
+  if (index < 0 || index >= size()) {
+    throw std::invalid_argument("variable set '" + name_ + "': index " + std::to_string(index) +
+                                " out of range [0, " + std::to_string(size()) + ")");
+  }
 }
 
 void VariableSet::Validate() const {

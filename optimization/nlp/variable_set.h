@@ -26,6 +26,10 @@ class VariableSet {
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
   const Eigen::VectorXd& initial() const { return initial_; }
+  /// Typical magnitude of each variable (default 1). A solver that supports it works with
+  /// x / scale, so that the variables it compares (its step sizes, its quasi-Newton model) are
+  /// O(1); the solution does not depend on it, the path to it does.
+  const Eigen::VectorXd& scale() const { return scale_; }
 
   /// Same checks as the constructor.
   void SetBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
@@ -33,14 +37,21 @@ class VariableSet {
   void SetBounds(int index, double lower, double upper);
   /// Throws std::invalid_argument on a size mismatch or a non-finite value.
   void SetInitial(const Eigen::VectorXd& initial);
+  /// Every variable's typical magnitude. Throws std::invalid_argument, naming the set, unless
+  /// scale is finite and > 0.
+  void SetScale(double scale);
+  /// One variable's. Throws std::invalid_argument on a bad index or scale.
+  void SetScale(int index, double scale);
 
  private:
   void Validate() const;
+  void CheckIndex(int index) const;
 
   std::string name_;
   Eigen::VectorXd lower_;
   Eigen::VectorXd upper_;
   Eigen::VectorXd initial_;
+  Eigen::VectorXd scale_;
 };
 
 }  // namespace caper::opt

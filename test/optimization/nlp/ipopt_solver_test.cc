@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "optimization/nlp/derivative_checker.h"
+#include "optimization/nlp/knot_constraint_set.h"
+#include "optimization/nlp/knot_cost_term.h"
 #include "test/optimization/nlp/test_problems.h"
 
 namespace caper::opt {
@@ -163,6 +165,84 @@ TEST(IpoptSolverTest, WarmStartOfWrongSizeThrows) {
   SolverOptions options = Quiet();
   options.warm_start = &wrong;
   EXPECT_THROW(IpoptSolver().Solve(program, options), std::invalid_argument);
+}
+
+// HS071 written in other units, y = u ⊙ x, with the cost ×100 and the equality row ×1000 so that
+// Ipopt's gradient rule scales both down. With VariableSet scales u the solver must see exactly
+// the problem in x: the same iterates, so the same iteration count as HS071 in x, and y = u ⊙ x*.
+struct Hs071InUnits {
+  Eigen::Vector4d u;
+  template <class T>
+  Eigen::Matrix<T, 4, 1> X(const Eigen::Matrix<T, 4, 1>& y) const {
+    return y.cwiseQuotient(u.cast<T>());
+  }
+};
+struct Hs071InUnitsConstraints : Hs071InUnits {
+  static constexpr int kInputSize = 4;
+  static constexpr int kOutputSize = 2;
+  template <class T>
+  void operator()(const Eigen::Matrix<T, 4, 1>& y, Eigen::Matrix<T, 2, 1>& g) const {
+    const Eigen::Matrix<T, 4, 1> x = X(y);
+    g[0] = x[0] * x[1] * x[2] * x[3];
+    g[1] = T(1000.0) * x.squaredNorm();
+  }
+};
+struct Hs071InUnitsCost : Hs071InUnits {
+  template <class T>
+  void operator()(const Eigen::Matrix<T, 4, 1>& y, Eigen::Matrix<T, 1, 1>& f) const {
+    const Eigen::Matrix<T, 4, 1> x = X(y);
+    f[0] = T(100.0) * (x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2]);
+  }
+};
+
+void BuildHs071InUnits(Program& program, const Eigen::Vector4d& u, bool scaled) {
+  VariableSet& y = program.AddVariableSet(
+      VariableSet("y", u, 5.0 * u, u.cwiseProduct(Eigen::Vector4d(1.0, 5.0, 5.0, 1.0))));
+  if (scaled) {
+    for (int i = 0; i < 4; ++i) y.SetScale(i, u[i]);
+  }
+  Eigen::MatrixXi inputs(4, 1);
+  inputs << 0, 1, 2, 3;
+  auto& g = program.AddConstraintSet(
+      MakeKnotConstraintSet("constraints", {"y"}, inputs, Hs071InUnitsConstraints{{u}}));
+  g.SetBounds(Eigen::Vector2d(25.0, 40000.0), Eigen::Vector2d(testing::kInf, 40000.0));
+  program.AddCostTerm(std::make_unique<KnotCostTerm<Hs071InUnitsCost, 4>>(
+      "cost", std::vector<std::string>{"y"}, inputs, Hs071InUnitsCost{{u}}));
+}
+
+TEST(IpoptSolverTest, VariableScalesUndoUnits) {
+  const Eigen::Vector4d u(1.0, 1000.0, 1e-3, 1.0);
+  Program plain, in_units;
+  BuildHs071InUnits(plain, Eigen::Vector4d::Ones(), /*scaled=*/false);
+  BuildHs071InUnits(in_units, u, /*scaled=*/true);
+  SolverOptions options = Quiet();
+  options.double_options["bound_relax_factor"] = 0.0;
+  options.constraint_tolerance = 1e-4;  // of a row of size 40000
+  const SolverResult x = IpoptSolver().Solve(plain, options);
+  const SolverResult y = IpoptSolver().Solve(in_units, options);
+  ASSERT_TRUE(x.success) << x.backend_status << ", violation " << x.max_constraint_violation;
+  ASSERT_TRUE(y.success) << y.backend_status << ", violation " << y.max_constraint_violation;
+  EXPECT_TRUE(x.x.isApprox(Eigen::VectorXd(testing::Hs071Solution()), 1e-6)) << x.x.transpose();
+  EXPECT_TRUE(y.x.cwiseQuotient(u).isApprox(x.x, 1e-6)) << y.x.cwiseQuotient(u).transpose();
+  EXPECT_EQ(y.iterations, x.iterations);
+}
+
+TEST(IpoptSolverTest, VariableScaleMustBePositive) {
+  VariableSet set("v", 2);
+  EXPECT_THROW(
+      {
+        try {
+          set.SetScale(1, 0.0);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_STREQ(e.what(),
+                       "variable set 'v': scale 0.000000 of variable 1 is not a "
+                       "positive finite number");
+          throw;
+        }
+      },
+      std::invalid_argument);
+  EXPECT_THROW(set.SetScale(-1.0), std::invalid_argument);
+  EXPECT_THROW(set.SetScale(2, 1.0), std::invalid_argument);
 }
 
 }  // namespace
