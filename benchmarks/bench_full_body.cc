@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/guarded_main.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/urdf_parser.h"
 #include "optimization/full_body/full_body_transcription.h"
@@ -83,7 +84,7 @@ void PrintBlockTimes(const caper::opt::JumpTask& task, const caper::opt::FullBod
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   caper::opt::FullBodyOptions options;
   bool block_times = false;
   options.solver.max_wall_time_s = 300.0;
@@ -196,4 +197,8 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return caper::bench::GuardedMain("bench_full_body", Run, argc, argv);
 }

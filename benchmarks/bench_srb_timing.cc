@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/guarded_main.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/nlp/ipopt_solver.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
@@ -92,7 +93,7 @@ int Diagnose(const std::string& name, const caper::opt::SrbTimingOptions& option
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   double cap = 60.0;
   bool exact_only = false;
   caper::opt::SrbTimingOptions base;
@@ -139,4 +140,8 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return caper::bench::GuardedMain("bench_srb_timing", Run, argc, argv);
 }

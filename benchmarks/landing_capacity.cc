@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "benchmarks/guarded_main.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/data.h"
 #include "models/multibody/jacobian.h"
@@ -70,7 +71,7 @@ std::vector<LegPoint> Sweep(const mb::Model& model, const A1Parameters& a1) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   std::vector<double> speeds;
   for (int i = 1; i < argc; ++i) {
     char* end = nullptr;
@@ -152,4 +153,8 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return caper::bench::GuardedMain("landing_capacity", Run, argc, argv);
 }
