@@ -50,9 +50,10 @@ SrbKinematicsPlannerOptions SrbKinematicsPlannerOptions::FromFullBody(
 }
 
 opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpTask& task,
-                                 const opt::SrbPlan& srb,
-                                 const SrbKinematicsPlannerOptions& options,
+                                 const opt::SrbPlan& srb, const SrbKinematicsPlannerOptions& given,
                                  const std::string& block, SrbKinematicsReport* report) {
+  SrbKinematicsPlannerOptions options = given;
+  if (options.dt == 0.0) options.dt = task.full_body.dt;
   const std::string who = "SrbKinematicsPlanner '" + block + "': task '" + task.name + "': ";
   const auto bad_input = [&](const std::string& what) {
     throw std::invalid_argument(who + "input port 'srb_plan': " + what);
@@ -65,7 +66,8 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
     bad_input("the plan has " + std::to_string(srb.durations.size()) + " phases, the task " +
               std::to_string(task.phases.size()));
   }
-  if (!(options.dt > 0.0)) throw std::invalid_argument(who + "dt must be positive");
+  if (!(options.dt > 0.0))
+    throw std::invalid_argument(who + "dt must be positive (or 0: the task's)");
 
   LegKinematics legs(model, options.foot_frames);
   const int num_feet = legs.num_feet();

@@ -17,7 +17,7 @@ struct AblateArguments {
   std::string task;
   std::string out;
   double knot_scale = 1.0;
-  double dt = 0.01;
+  double dt = 0.0;  // 0: the task's full_body.dt
   double max_solve_time = 600.0;
   bool no_cache = false;
   bool json = false;
@@ -102,7 +102,7 @@ int Ablate(const AblateArguments& a) {
     }
   }
   table.json["knot_scale"] = args.knot_scale;
-  table.json["dt_s"] = args.dt;
+  table.json["dt_s"] = args.dt > 0.0 ? args.dt : task.full_body.dt;
   const std::string markdown = ablation::ToMarkdown(table);
   WriteText(args.out + "/ablation.json", table.json.dump(2) + "\n");
   WriteText(args.out + "/ablation.md", markdown);
@@ -126,7 +126,8 @@ void AddAblateCommand(CLI::App& app) {
                       "A built-in task name or a YAML file (default per ablation)");
   command->add_option("--out", a->out, "Output folder (default: out/ablate_ABLATION_TASK)");
   command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase");
-  command->add_option("--dt", a->dt, "Full-body knot step in seconds (default 0.01)");
+  command->add_option("--dt", a->dt,
+                      "Full-body knot step in seconds (default: the task's, 0.01 unless it says)");
   command->add_option("--max-solve-time", a->max_solve_time,
                       "Wall-time limit of each full-body solve in seconds (default 600)");
   command->add_flag("--no-cache", a->no_cache, "Solve the standard plan again");
@@ -140,7 +141,9 @@ void AddAblateCommand(CLI::App& app) {
                        "' (timing, model, landing, integrator, solver, plant)");
       }
       if (!(a->knot_scale > 0.0)) throw BadInput("--knot-scale: must be positive");
-      if (!(a->dt >= 0.002 && a->dt <= 0.05)) throw BadInput("--dt: must be in [0.002, 0.05]");
+      if (a->dt != 0.0 && !(a->dt >= 0.002 && a->dt <= 0.05)) {
+        throw BadInput("--dt: must be in [0.002, 0.05]");
+      }
       if (!(a->max_solve_time > 0.0)) throw BadInput("--max-solve-time: must be positive");
       return Ablate(*a);
     });

@@ -30,7 +30,7 @@ struct BadInput : std::runtime_error {
 
 struct JumpRunOptions {
   std::string out_dir;
-  double dt = 0.01;         ///< full-body knot step (s)
+  double dt = 0.0;          ///< full-body knot step (s); 0: the task's full_body.dt
   double knot_scale = 1.0;  ///< SRB knots per phase scaled (reduced problems)
   bool use_cache = true;    ///< reuse the folder's plans when the task, model and options match
   bool progress = false;    ///< solver progress on one updating stderr line

@@ -17,7 +17,7 @@ struct RunArguments {
   std::string out;
   bool json = false;
   bool no_cache = false;
-  double dt = 0.01;
+  double dt = 0.0;  // 0: the task's full_body.dt
   double knot_scale = 1.0;
   double max_solve_time = 600.0;
   bool no_report = false;
@@ -40,7 +40,9 @@ void AddPlanningOptions(CLI::App* command, RunArguments* a) {
   command->add_option("--out", a->out, "Output folder (default: out/TASK)");
   command->add_flag("--json", a->json, "Print the summary as JSON");
   command->add_flag("--no-cache", a->no_cache, "Solve again even if the folder's plans match");
-  command->add_option("--dt", a->dt, "Full-body knot step in seconds (default 0.01)")
+  command
+      ->add_option("--dt", a->dt,
+                   "Full-body knot step in seconds (default: the task's, 0.01 unless it says)")
       ->check(CLI::Range(0.002, 0.05));
   command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase")
       ->check(CLI::PositiveNumber);

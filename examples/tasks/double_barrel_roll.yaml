@@ -2,8 +2,10 @@
 # §IV-B, Table II "double barrel roll").
 # A roll about +x tips the top of the body toward -y: the left feet (FL, RL) push first (an upward
 # push at y > 0 gives +x torque) and lift off, and the right pair (FR, RR) pushes last, the side the
-# robot rolls over. It lands on the ground at -y, beyond the box's right edge (y = -0.2 m): the
-# start feet (y = +-0.13) are on the box, the landing feet are not.
+# robot rolls over. It lands on the ground at -y, 0.6 m beyond the box's right edge (y = -0.2 m):
+# the start feet (y = +-0.13) are on the box, the landing feet are not. (The paper gives no
+# distance. With the full-body settings below, 0.5 and 0.6 m beyond the edge land in closed loop,
+# 0.3 and 0.4 m do not: the feet sweep past the box's corner mid-flip. RESULTS.md.)
 # Schedule (§IV-A): four legs, right legs, flight. Paper's optimal timings: 0.52, 0.34, 0.55 s.
 # Positions are of the whole-body COM (m), world frame, z up; the COM stands 0.27 m above the
 # surface under the feet at the start and at landing. Rotations are unwrapped rotation vectors in
@@ -15,7 +17,7 @@ description: "two full rolls about x off a 0.9 m box; four legs, right legs, fli
 robot: a1
 feet: [FR, FL, RR, RL]
 start: {position: [0.0, 0.0, 1.17]}
-target: {position: [0.0, -0.5, 0.27], rotation_vector_deg: [720.0, 0.0, 0.0]}
+target: {position: [0.0, -0.8, 0.27], rotation_vector_deg: [720.0, 0.0, 0.0]}
 platforms:
   - {name: box, center: [0.0, 0.15, 0.45], size: [1.0, 0.7, 0.9]}
 schedule:
@@ -39,3 +41,9 @@ foot_workspaces:
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
   pre_landing_knots: 25
+  # The last push turns the roll rate from 5 to 17 rad/s in 40 ms. At 10 ms knots with (4) as
+  # RNEA at knot k the plan's momentum does not follow its own forces there (RESULTS.md, "The
+  # double barrel roll's sideways impulse"), and the closed loop under-rotates by ~50° and lands
+  # on its side; with the momentum-balance transcription at 5 ms knots it lands.
+  dt: 0.005
+  momentum_transcription: true

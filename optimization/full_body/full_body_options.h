@@ -1,5 +1,6 @@
 #pragma once
 
+#include "optimization/jump_task/jump_task.h"
 #include "optimization/nlp/solver_options.h"
 
 namespace caper::opt {
@@ -50,7 +51,8 @@ struct FullBodyVariableScales {
 /// Options of the full-body optimization (problem (5)); the weights, a, q_N^d and F_min come from
 /// the task's FullBodySettings.
 struct FullBodyOptions {
-  double dt = 0.01;  // knot spacing (s); N_i = round(T_i / dt), at least 1
+  /// Knot spacing (s); N_i = round(T_i / dt), at least 1. 0: the task's full_body.dt.
+  double dt = 0.0;
   /// Exact Hessians of the Lagrangian (every block gives its second derivatives; Ipopt's
   /// hessian_approximation exact) instead of L-BFGS. SolveFullBody sets solver.hessian from it.
   bool exact_hessian = false;
@@ -109,5 +111,17 @@ struct FullBodyOptions {
   double final_com_tolerance = 0.02;       // m
   double final_rotation_tolerance = 0.05;  // rad
 };
+
+/// The options with the task's full-body settings filled in: dt when options.dt is 0, and, when
+/// the task asks for the momentum transcription, world_frame_step and kMomentumBalance (the
+/// task's choice wins: it is what the task was tuned and measured with).
+inline FullBodyOptions WithTaskSettings(FullBodyOptions options, const FullBodySettings& task) {
+  if (options.dt == 0.0) options.dt = task.dt;
+  if (task.momentum_transcription) {
+    options.world_frame_step = true;
+    options.base_dynamics = FullBodyBaseDynamics::kMomentumBalance;
+  }
+  return options;
+}
 
 }  // namespace caper::opt

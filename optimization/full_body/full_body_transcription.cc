@@ -66,14 +66,14 @@ FullBodyTranscription::FullBodyTranscription(const multibody::Model& model, cons
                                              const FullBodyOptions& options)
     : model_(model),
       task_(task),
-      options_(options),
+      options_(WithTaskSettings(options, task.full_body)),
       data_(std::make_shared<FullBodyKnotData>()),
       timer_(std::make_shared<EvaluationTimer>()),
       sets_{"fb_q", "fb_v", "fb_tau", "fb_force"} {
   if (!model.floating_base || model.nq != 19 || model.nv != 18) {
     Fail("the model must have a floating base and 12 joints (nq 19, nv 18)");
   }
-  if (!(options.dt > 0.0)) Fail("dt must be positive");
+  if (!(options_.dt > 0.0)) Fail("dt must be positive (or 0: the task's)");
   reference.Validate();
   for (const std::string& foot : reference.feet) {
     const std::string frame = foot + "_foot";

@@ -54,6 +54,11 @@ struct FullBodySettings {
   double weight_torque = 1e-3;             // ε_τ
   double weight_terminal = 10.0;           // ε_N
   double min_normal_force = 5.0;           // F_min (N)
+  /// Knot step of problem (5) (s): the paper's 10 ms; a fast flip may need less.
+  double dt = 0.01;
+  /// The transcription for fast flips: the base on SO(3) × R³ and the base rows of (4) as the
+  /// centroidal momentum balance (FullBodyOptions::world_frame_step and kMomentumBalance).
+  bool momentum_transcription = false;
   // The joints' viscous and Coulomb friction (the URDF's) in (4), as the plant has them: the
   // barrel roll's closed loop landed 0.09 m off the target without it, 0.06 m with it.
   bool joint_friction = true;

@@ -203,9 +203,9 @@ FootWorkspace ReadWorkspace(const Reader& r, const YAML::Node& node, const std::
 
 void ReadFullBody(const Reader& r, const YAML::Node& node, const std::string& path,
                   FullBodySettings* fb) {
-  r.ExpectKeys(
-      node, path,
-      {"pre_landing_knots", "final_joint_angles", "weights", "min_normal_force", "joint_friction"});
+  r.ExpectKeys(node, path,
+               {"pre_landing_knots", "final_joint_angles", "weights", "min_normal_force",
+                "joint_friction", "dt", "momentum_transcription"});
   using N = const YAML::Node&;
   using P = const std::string&;
   r.IfPresent(node, path, "pre_landing_knots",
@@ -216,6 +216,9 @@ void ReadFullBody(const Reader& r, const YAML::Node& node, const std::string& pa
               [&](N n, P p) { fb->min_normal_force = r.Number(n, p); });
   r.IfPresent(node, path, "joint_friction",
               [&](N n, P p) { fb->joint_friction = r.Boolean(n, p); });
+  r.IfPresent(node, path, "dt", [&](N n, P p) { fb->dt = r.Number(n, p); });
+  r.IfPresent(node, path, "momentum_transcription",
+              [&](N n, P p) { fb->momentum_transcription = r.Boolean(n, p); });
   r.IfPresent(node, path, "weights", [&](N w, P wp) {
     r.ExpectKeys(w, wp, {"configuration", "torque", "terminal"});
     r.IfPresent(w, wp, "configuration",

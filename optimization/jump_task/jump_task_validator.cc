@@ -140,6 +140,9 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
   if (!(fb.min_normal_force >= 0.0)) {
     return JumpTaskProblem{"full_body.min_normal_force", "must be >= 0"};
   }
+  if (!(fb.dt >= 0.002 && fb.dt <= 0.05)) {
+    return JumpTaskProblem{"full_body.dt", "must be in [0.002, 0.05] s, got " + Num(fb.dt)};
+  }
   return std::nullopt;
 }
 

@@ -55,6 +55,29 @@ TEST(FullBodyTranscriptionTest, KnotsPerPhaseAreRoundedPhaseTimes) {
   EXPECT_EQ(t.force_index(8, 1), -1);
 }
 
+TEST(FullBodyTranscriptionTest, TheTaskSetsTheKnotStepAndTheTranscription) {
+  const multibody::Model model = A1Model();
+  JumpTask task = HopTask(2);
+  task.full_body.dt = 0.02;
+  task.full_body.momentum_transcription = true;
+  auto has_set = [](FullBodyTranscription& t, const std::string& name) {
+    for (const auto& set : t.program().constraint_sets()) {
+      if (set->name() == name) return true;
+    }
+    return false;
+  };
+  FullBodyTranscription from_task(model, task, HopReference(model, 0.134, 0.166), {});
+  EXPECT_EQ(from_task.dt(), 0.02);
+  EXPECT_EQ(from_task.phase_knots()[0], 7);  // round(0.134 / 0.02)
+  EXPECT_TRUE(has_set(from_task, "fb_momentum"));
+  FullBodyOptions options;
+  options.dt = 0.04;  // the caller's dt wins over the task's
+  FullBodyTranscription from_options(model, HopTask(2), HopReference(model, 0.134, 0.166), options);
+  EXPECT_EQ(from_options.dt(), 0.04);
+  EXPECT_EQ(from_options.phase_knots()[0], 3);  // round(3.35)
+  EXPECT_FALSE(has_set(from_options, "fb_momentum"));
+}
+
 TEST(FullBodyTranscriptionTest, DerivativesOfEveryBlockMatchFiniteDifferences) {
   const multibody::Model model = A1Model();
   FullBodyOptions options = ReducedOptions();

@@ -45,7 +45,9 @@ const char* const kValid =
     "  final_joint_angles: [0.1, 0.2, 0.3]\n"                                          // 25
     "  weights: {configuration: 3, torque: 0.01, terminal: 30}\n"                      // 26
     "  min_normal_force: 4\n"                                                          // 27
-    "  joint_friction: true\n";                                                        // 28
+    "  joint_friction: true\n"                                                         // 28
+    "  dt: 0.005\n"                                                                    // 29
+    "  momentum_transcription: true\n";                                                // 30
 
 // kValid with line `line` (1-based) replaced by `text` ("" deletes nothing: it blanks the line).
 std::string WithLine(int line, const std::string& text) {
@@ -119,6 +121,8 @@ TEST(JumpTaskLoaderTest, RoundTripsEveryField) {
   EXPECT_EQ(t.full_body.weight_terminal, 30.0);
   EXPECT_EQ(t.full_body.min_normal_force, 4.0);
   EXPECT_TRUE(t.full_body.joint_friction);
+  EXPECT_EQ(t.full_body.dt, 0.005);
+  EXPECT_TRUE(t.full_body.momentum_transcription);
 }
 
 TEST(JumpTaskLoaderTest, OptionalKeysTakeTheStructDefaults) {
@@ -142,6 +146,8 @@ TEST(JumpTaskLoaderTest, OptionalKeysTakeTheStructDefaults) {
   EXPECT_EQ(t.srb_weights.rotation, d.srb_weights.rotation);
   EXPECT_EQ(t.taylor_exponential, d.taylor_exponential);
   EXPECT_EQ(t.full_body.weight_terminal, d.full_body.weight_terminal);
+  EXPECT_EQ(t.full_body.dt, 0.01);
+  EXPECT_FALSE(t.full_body.momentum_transcription);
   EXPECT_TRUE(t.platforms.empty());
   EXPECT_TRUE(t.foot_workspaces.empty());
 }
@@ -206,6 +212,9 @@ TEST(JumpTaskLoaderTest, BadInputNamesFileLineAndKey) {
       {26, "  weights: {configuration: 3, torque: 0.01, termnal: 30}",
        "t.yaml:26: full_body.weights.termnal: unknown key (expected one of: configuration, "
        "torque, terminal)"},
+      {29, "  dt: 0.001", "t.yaml:29: full_body.dt: must be in [0.002, 0.05] s, got 0.001"},
+      {30, "  momentum_transcription: 1",
+       "t.yaml:30: full_body.momentum_transcription: expected true or false, got '1'"},
       {1, "name: [hop]", "t.yaml:1: name: expected a string"},
       {4,
        "start: {position: [0, 0, 0.3], rotation_vector: [0, 0, 0], rotation_vector_deg: [0, "
