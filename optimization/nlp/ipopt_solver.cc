@@ -1,6 +1,8 @@
 #include "optimization/nlp/ipopt_solver.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
