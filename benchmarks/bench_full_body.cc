@@ -48,6 +48,7 @@ void PrintBlockTimes(const caper::opt::JumpTask& task, const caper::opt::FullBod
   options.exact_hessian = true;
   options.base_dynamics =
       caper::opt::FullBodyBaseDynamics::kNewtonEuler;  // no Hessian of the momentum rows
+  options.task_transcription = false;
   caper::multibody::UrdfOptions urdf;
   urdf.floating_base = true;
   const caper::multibody::Model model =
@@ -134,6 +135,7 @@ int Run(int argc, char** argv) {
       options.exact_hessian = true;
       options.base_dynamics =
           caper::opt::FullBodyBaseDynamics::kNewtonEuler;  // no Hessian of the momentum rows
+      options.task_transcription = false;
     } else if (arg == "--lbfgs") {
       options.exact_hessian = false;
     } else if (arg == "--block-times") {

@@ -228,7 +228,7 @@ AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow
     t.json["rows"].push_back(j);
   }
   t.notes =
-      "Rear τ at limit: plan time with some rear-leg joint at |τ| ≥ 0.99 · 33.5 N·m (10 ms "
+      "Rear τ at limit: plan time with some rear-leg joint at |τ| ≥ 0.99 · 33.5 N·m (the plan's "
       "knots; for a failed solve, of its last iterate); closed loop: the same for the torque the "
       "plant applies, 1 kHz, before touchdown. Manual rows: the SRB problem solved with "
       "each T_i fixed (ManualTimingPlanner in place of SrbPlanner).";

@@ -40,7 +40,7 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
-  pre_landing_knots: 25
+  pre_landing_knots: 25  # a: at 5 ms knots the last 0.125 s (measured so)
   # The last push turns the roll rate from 5 to 17 rad/s in 40 ms. At 10 ms knots with (4) as
   # RNEA at knot k the plan's momentum does not follow its own forces there (RESULTS.md, "The
   # double barrel roll's sideways impulse"), and the closed loop under-rotates by ~50° and lands

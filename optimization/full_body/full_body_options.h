@@ -39,8 +39,8 @@ enum class FullBodyBaseDynamics {
 /// steps in, and builds its L-BFGS model of, the variables divided by these. Unscaled, a force
 /// of ~100 N and a joint angle of ~1 rad look alike to the initial L-BFGS matrix σI, and most
 /// iterations go to learning the difference. Measured (RESULTS.md, "Variable scaling"): all ones
-/// against these, Ipopt iterations lateral_jump 154 -> 62, forward_jump 290 -> 94,
-/// spin_jump_90 345 -> 130.
+/// against these, Ipopt iterations lateral_jump 154 -> 52, forward_jump 290 -> 80,
+/// spin_jump_90 345 -> 155, barrel_roll 513 -> 130.
 struct FullBodyVariableScales {
   double configuration = 1.0;  // rad, m
   double velocity = 10.0;      // rad/s, m/s
@@ -93,6 +93,10 @@ struct FullBodyOptions {
   /// world frame (exact for a spinning body in free fall; measured together with
   /// kMomentumBalance, see there).
   bool world_frame_step = false;
+  /// When the task asks for the momentum transcription (full_body.momentum_transcription),
+  /// WithTaskSettings turns on world_frame_step and kMomentumBalance; false keeps these options'
+  /// own (an experiment, or exact_hessian, which needs kNewtonEuler).
+  bool task_transcription = true;
   /// With kLegInverseKinematics: the stance forces from the reference's SRB forces (when it has
   /// them; in the friction pyramid and the normal-force bounds) and τ = −J_legᵀ F for the stance
   /// legs, instead of the weight share and τ = 0. Measured (Ipopt iterations, CPU s on the loaded
@@ -113,11 +117,11 @@ struct FullBodyOptions {
 };
 
 /// The options with the task's full-body settings filled in: dt when options.dt is 0, and, when
-/// the task asks for the momentum transcription, world_frame_step and kMomentumBalance (the
-/// task's choice wins: it is what the task was tuned and measured with).
+/// the task asks for the momentum transcription and options.task_transcription is on,
+/// world_frame_step and kMomentumBalance.
 inline FullBodyOptions WithTaskSettings(FullBodyOptions options, const FullBodySettings& task) {
   if (options.dt == 0.0) options.dt = task.dt;
-  if (task.momentum_transcription) {
+  if (task.momentum_transcription && options.task_transcription) {
     options.world_frame_step = true;
     options.base_dynamics = FullBodyBaseDynamics::kMomentumBalance;
   }

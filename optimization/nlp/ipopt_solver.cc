@@ -140,7 +140,9 @@ class ProgramTnlp final : public Ipopt::TNLP {
   // Ipopt works with x / scale. Its gradient-based rule for the objective and the constraint
   // rows (scale a function down so that its largest derivative is nlp_scaling_max_gradient at
   // the starting point) is computed here with respect to the scaled variables, because Ipopt
-  // 3.11 applies either the user's scaling or its own, not both.
+  // 3.11 applies either the user's scaling or its own, not both. Fixed variables (lower ==
+  // upper) are left out, as Ipopt removes them before its own rule (fixed_variable_treatment
+  // make_parameter, the default).
   bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
                               bool& use_g_scaling, Index m, Number* g_scaling) override {
     const Eigen::VectorXd scales = program_.VariableScales();
@@ -151,15 +153,19 @@ class ProgramTnlp final : public Ipopt::TNLP {
     auto down_to = [&](double largest) {
       return largest > max_gradient_ ? std::max(max_gradient_ / largest, min_scaling_) : 1.0;
     };
+    const Eigen::ArrayXd free =
+        (program_.variable_lower().array() != program_.variable_upper().array()).cast<double>();
     Eigen::VectorXd gradient(n);
     program_.EvaluateCostGradient(x0, gradient);
-    obj_scaling = down_to(gradient.cwiseProduct(scales).lpNorm<Eigen::Infinity>());
+    obj_scaling =
+        down_to((gradient.array() * scales.array() * free).matrix().lpNorm<Eigen::Infinity>());
     const SparsityPattern& pattern = program_.jacobian_pattern();
     Eigen::VectorXd jacobian(static_cast<Eigen::Index>(pattern.size()));
     program_.EvaluateJacobian(x0, jacobian);
     Eigen::VectorXd largest = Eigen::VectorXd::Zero(m);
     for (size_t k = 0; k < pattern.size(); ++k) {
-      const double d = std::abs(jacobian[static_cast<Eigen::Index>(k)] * scales[pattern[k].col]);
+      const double d = std::abs(jacobian[static_cast<Eigen::Index>(k)] * scales[pattern[k].col]) *
+                       free[pattern[k].col];
       largest[pattern[k].row] = std::max(largest[pattern[k].row], d);
     }
     use_g_scaling = true;

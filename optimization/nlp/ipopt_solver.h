@@ -16,7 +16,9 @@ namespace caper::opt {
 /// Variable scales (VariableSet::scale, any ≠ 1) set `nlp_scaling_method user-scaling`: Ipopt
 /// works with x / scale, and the objective and each constraint row get Ipopt's gradient rule
 /// (scaled down so that the largest derivative with respect to the scaled variables at the
-/// starting point is `nlp_scaling_max_gradient`, floored at `nlp_scaling_min_value`).
+/// starting point is `nlp_scaling_max_gradient`, floored at `nlp_scaling_min_value`; fixed
+/// variables left out, as Ipopt's own rule does). A pass-through `nlp_scaling_method` wins and
+/// then drops the scales.
 ///
 /// The iteration callback receives Ipopt's iteration number, objective and the primal and dual
 /// infeasibility (intermediate_callback); returning false stops with kUserStop.

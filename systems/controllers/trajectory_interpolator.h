@@ -5,12 +5,12 @@
 
 namespace caper {
 
-/// Turns the full-body plan (knots every 10 ms) into references at the controller's rate by
-/// linear interpolation between knots, as the paper does (§III: "linearly interpolated to get new
-/// reference profiles at 1 kHz"). The references are discrete state sampled every `period`, so
-/// they change at exactly that rate. After the plan's last knot the final joint configuration is
-/// held with zero velocity and zero torque, and the feet at their last positions with zero
-/// velocity.
+/// Turns the full-body plan (knots every plan.dt, 10 ms for most tasks) into references at the
+/// controller's rate by linear interpolation between knots, as the paper does (§III: "linearly
+/// interpolated to get new reference profiles at 1 kHz"). The references are discrete state sampled
+/// every `period`, so they change at exactly that rate. After the plan's last knot the final joint
+/// configuration is held with zero velocity and zero torque, and the feet at their last positions
+/// with zero velocity.
 ///
 /// Ports: input `joint_plan` (abstract opt::JointPlan); outputs `q_des`, `v_des`, `tau_des`
 /// (vector, num_joints), `foot_pos_des`, `foot_vel_des` (vector, 3·num_feet: each foot relative to

@@ -76,6 +76,11 @@ TEST(FullBodyTranscriptionTest, TheTaskSetsTheKnotStepAndTheTranscription) {
   EXPECT_EQ(from_options.dt(), 0.04);
   EXPECT_EQ(from_options.phase_knots()[0], 3);  // round(3.35)
   EXPECT_FALSE(has_set(from_options, "fb_momentum"));
+  FullBodyOptions own;
+  own.task_transcription = false;  // the options' own transcription, whatever the task asks
+  FullBodyTranscription from_own(model, task, HopReference(model, 0.134, 0.166), own);
+  EXPECT_FALSE(has_set(from_own, "fb_momentum"));
+  EXPECT_TRUE(has_set(from_own, "fb_dynamics"));
 }
 
 TEST(FullBodyTranscriptionTest, DerivativesOfEveryBlockMatchFiniteDifferences) {

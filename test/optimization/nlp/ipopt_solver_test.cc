@@ -168,8 +168,9 @@ TEST(IpoptSolverTest, WarmStartOfWrongSizeThrows) {
 }
 
 // HS071 written in other units, y = u ⊙ x, with the cost ×100 and the equality row ×1000 so that
-// Ipopt's gradient rule scales both down. With VariableSet scales u the solver must see exactly
-// the problem in x: the same iterates, so the same iteration count as HS071 in x, and y = u ⊙ x*.
+// Ipopt's gradient rule scales both down, plus a fixed variable. With VariableSet scales u the
+// solver must see exactly the problem in x: the same iterates, so the same iteration count as HS071
+// in x, and y = u ⊙ x*.
 struct Hs071InUnits {
   Eigen::Vector4d u;
   template <class T>
@@ -195,6 +196,15 @@ struct Hs071InUnitsCost : Hs071InUnits {
   }
 };
 
+// A constant of the objective through a fixed variable: its large derivative must not count in
+// the gradient rule (Ipopt removes fixed variables before applying its own).
+struct FixedOffsetCost {
+  template <class T>
+  void operator()(const Eigen::Matrix<T, 1, 1>& z, Eigen::Matrix<T, 1, 1>& f) const {
+    f[0] = T(1e5) * z[0];
+  }
+};
+
 void BuildHs071InUnits(Program& program, const Eigen::Vector4d& u, bool scaled) {
   VariableSet& y = program.AddVariableSet(
       VariableSet("y", u, 5.0 * u, u.cwiseProduct(Eigen::Vector4d(1.0, 5.0, 5.0, 1.0))));
@@ -208,6 +218,11 @@ void BuildHs071InUnits(Program& program, const Eigen::Vector4d& u, bool scaled) 
   g.SetBounds(Eigen::Vector2d(25.0, 40000.0), Eigen::Vector2d(testing::kInf, 40000.0));
   program.AddCostTerm(std::make_unique<KnotCostTerm<Hs071InUnitsCost, 4>>(
       "cost", std::vector<std::string>{"y"}, inputs, Hs071InUnitsCost{{u}}));
+  program.AddVariableSet(VariableSet("z", Eigen::VectorXd::Ones(1), Eigen::VectorXd::Ones(1),
+                                     Eigen::VectorXd::Ones(1)));
+  program.AddCostTerm(std::make_unique<KnotCostTerm<FixedOffsetCost, 1>>(
+      "fixed_offset", std::vector<std::string>{"z"}, Eigen::MatrixXi::Zero(1, 1),
+      FixedOffsetCost{}));
 }
 
 TEST(IpoptSolverTest, VariableScalesUndoUnits) {
@@ -222,8 +237,9 @@ TEST(IpoptSolverTest, VariableScalesUndoUnits) {
   const SolverResult y = IpoptSolver().Solve(in_units, options);
   ASSERT_TRUE(x.success) << x.backend_status << ", violation " << x.max_constraint_violation;
   ASSERT_TRUE(y.success) << y.backend_status << ", violation " << y.max_constraint_violation;
-  EXPECT_TRUE(x.x.isApprox(Eigen::VectorXd(testing::Hs071Solution()), 1e-6)) << x.x.transpose();
-  EXPECT_TRUE(y.x.cwiseQuotient(u).isApprox(x.x, 1e-6)) << y.x.cwiseQuotient(u).transpose();
+  EXPECT_TRUE(x.x.head<4>().isApprox(Eigen::VectorXd(testing::Hs071Solution()), 1e-6))
+      << x.x.transpose();
+  EXPECT_TRUE(y.x.head<4>().cwiseQuotient(u).isApprox(x.x.head<4>(), 1e-6)) << y.x.transpose();
   EXPECT_EQ(y.iterations, x.iterations);
 }
 
