@@ -84,6 +84,16 @@ opt::JointPlan Evaluate(const multibody::Model& model, const opt::JumpTask& task
   return planner.GetOutputPort("joint_plan").Eval<opt::JointPlan>(*context);
 }
 
+TEST(SrbKinematicsPlanner, TakesTheTasksKnotStep) {
+  const multibody::Model model = A1();
+  opt::JumpTask task = SpinHop();
+  task.full_body.dt = 0.02;  // the planner's options leave dt at 0: the task's
+  const opt::SrbPlan srb = HandMadePlan(StandingFeet(model), [](double) { return 0.25; });
+  const opt::JointPlan plan = Evaluate(model, task, srb);
+  EXPECT_EQ(plan.dt, 0.02);
+  EXPECT_EQ(plan.num_knots(), 31);  // 20 + 10 intervals of the 0.4 s + 0.2 s schedule
+}
+
 TEST(SrbKinematicsPlanner, FillsTheJointPlanFromTheSrbPlanByKinematics) {
   const multibody::Model model = A1();
   const opt::JumpTask task = SpinHop();

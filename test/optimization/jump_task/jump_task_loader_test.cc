@@ -213,6 +213,7 @@ TEST(JumpTaskLoaderTest, BadInputNamesFileLineAndKey) {
        "t.yaml:26: full_body.weights.termnal: unknown key (expected one of: configuration, "
        "torque, terminal)"},
       {29, "  dt: 0.001", "t.yaml:29: full_body.dt: must be in [0.002, 0.05] s, got 0.001"},
+      {29, "  dt: 0.06", "t.yaml:29: full_body.dt: must be in [0.002, 0.05] s, got 0.06"},
       {30, "  momentum_transcription: 1",
        "t.yaml:30: full_body.momentum_transcription: expected true or false, got '1'"},
       {1, "name: [hop]", "t.yaml:1: name: expected a string"},
