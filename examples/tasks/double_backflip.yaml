@@ -36,4 +36,10 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
-  pre_landing_knots: 30
+  pre_landing_knots: 30  # a: at 5 ms knots the last 0.15 s
+  # As the double barrel roll: at 10 ms with (4) as RNEA the closed loop catches the box at
+  # 1.80 s, mid-flip; at 5 ms with the momentum transcription it completes both flips and meets
+  # the ground at the plan's end, the landing RESULTS.md shows to be beyond the A1's legs. (The
+  # momentum transcription at 10 ms does not converge in 1000 iterations.)
+  dt: 0.005
+  momentum_transcription: true
