@@ -79,7 +79,7 @@ class AnalyticDynamicsJacobianTpl {
     constexpr int n = kFbVelocitySize;
     const multibody::Model& model = *data_->model;
     const T dt(data_->dt);
-    q_ = ConfigurationFromKnot<T>(data_->reference_quaternion[knot], in, 0);
+    q_ = data_->Configuration<T>(knot, in);
     const KnotVelocity<T> v_k = in.template segment<n>(kFbKnotSize);
     const KnotVelocity<T> v_next = in.template segment<n>(kFbKnotSize + n);
     v_ = v_k;

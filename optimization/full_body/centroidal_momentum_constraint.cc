@@ -30,9 +30,8 @@ void CentroidalMomentumConstraint::KnotTerms(const Eigen::Ref<const Eigen::Vecto
     return;
   }
   momentum_.ValueAndJacobian(k, x_in_, h, *jx);
-  *jv = multibody::CentroidalMomentumMatrix(
-      *data_->model, work_,
-      ConfigurationFromKnot<double>(data_->reference_quaternion[k], x_in_, 0));
+  *jv = multibody::CentroidalMomentumMatrix(*data_->model, work_,
+                                            data_->Configuration<double>(k, x_in_));
 }
 
 void CentroidalMomentumConstraint::GatherWrench(const Eigen::Ref<const Eigen::VectorXd>& x,

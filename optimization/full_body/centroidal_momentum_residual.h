@@ -41,7 +41,7 @@ struct KnotMomentum {
   void operator()(int k, const Eigen::Matrix<T, kInputSize, 1>& x,
                   Eigen::Matrix<T, kOutputSize, 1>& y) const {
     const multibody::Model& model = *data->model;
-    const multibody::VectorX<T> q = ConfigurationFromKnot<T>(data->reference_quaternion[k], x, 0);
+    const multibody::VectorX<T> q = data->Configuration<T>(k, x);
     const multibody::VectorX<T> v = velocity->template cast<T>();
     y = multibody::CentroidalMomentum(model, FullBodyWorkspace<T>(model), q, v);
   }
@@ -59,8 +59,7 @@ struct ContactWrench {
   void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
                   Eigen::Matrix<T, kOutputSize, 1>& y) const {
     const multibody::Model& model = *data->model;
-    const multibody::VectorX<T> q =
-        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    const multibody::VectorX<T> q = data->Configuration<T>(knots[j], x);
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     const Eigen::Matrix<T, 3, 1> com = multibody::CenterOfMass(model, work, q);  // runs the FK
     const Eigen::Matrix<T, 3, 1> foot = multibody::FramePosition(model, work, foot_frames[j]);

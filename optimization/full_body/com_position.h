@@ -26,8 +26,7 @@ struct ComPosition {
   void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
                   Eigen::Matrix<T, kOutputSize, 1>& y) const {
     const multibody::Model& model = *data->model;
-    const multibody::VectorX<T> q =
-        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    const multibody::VectorX<T> q = data->Configuration<T>(knots[j], x);
     y = multibody::CenterOfMass(model, FullBodyWorkspace<T>(model), q);
   }
 };

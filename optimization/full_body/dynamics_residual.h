@@ -49,6 +49,12 @@ struct FullBodyKnotData {
   double joint_coulomb = 0.0;                         // f_c (N·m), 0 = off
   double coulomb_smoothing = 0.05;                    // ε (rad/s)
   bool world_frame_step = false;                      // the step of knot_step.h
+
+  /// The model's q at knot k from its 18 knot coordinates (the first 18 entries of x).
+  template <typename T, typename Derived>
+  multibody::VectorX<T> Configuration(int k, const Eigen::MatrixBase<Derived>& x) const {
+    return ConfigurationFromKnot<T>(reference_quaternion[k], x, 0);
+  }
 };
 
 /// RNEA(q_k, v_k, a_k) [+ joint friction] of inputs [x_k; v_k; v_{k+1}] (54), a_k of knot_step.h.
@@ -63,8 +69,7 @@ struct InverseDynamicsResidual {
   void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
                   Eigen::Matrix<T, kOutputSize, 1>& y) const {
     const multibody::Model& model = *data->model;
-    const multibody::VectorX<T> q =
-        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    const multibody::VectorX<T> q = data->Configuration<T>(knots[j], x);
     const KnotVelocity<T> v_fixed = x.template segment<kFbVelocitySize>(kFbKnotSize);
     const KnotVelocity<T> v_next_fixed =
         x.template segment<kFbVelocitySize>(kFbKnotSize + kFbVelocitySize);
@@ -111,8 +116,7 @@ struct ContactGeneralizedForce {
   void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
                   Eigen::Matrix<T, kOutputSize, 1>& y) const {
     const multibody::Model& model = *data->model;
-    const multibody::VectorX<T> q =
-        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    const multibody::VectorX<T> q = data->Configuration<T>(knots[j], x);
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     multibody::ForwardKinematics(model, work, q);
     const Eigen::Matrix<T, 3, 1> force = x.template segment<3>(kFbKnotSize);

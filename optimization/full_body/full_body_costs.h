@@ -28,7 +28,7 @@ struct TrackingCost {
                   Eigen::Matrix<T, 1, 1>& y) const {
     const multibody::Model& model = *data->model;
     const int k = knots[j];
-    const multibody::VectorX<T> q = ConfigurationFromKnot<T>(data->reference_quaternion[k], x, 0);
+    const multibody::VectorX<T> q = data->Configuration<T>(k, x);
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     const Eigen::Matrix<T, 3, 1> com = multibody::CenterOfMass(model, work, q);
     const T com_error = (com - data->reference_com[k].template cast<T>()).squaredNorm();

@@ -632,8 +632,7 @@ void FullBodyTranscription::AddCosts() {
 }
 
 Eigen::VectorXd FullBodyTranscription::Configuration(const Eigen::VectorXd& x, int k) const {
-  Eigen::VectorXd q =
-      ConfigurationFromKnot<double>(data_->reference_quaternion[k], x.segment<18>(q_index(k)), 0);
+  Eigen::VectorXd q = data_->Configuration<double>(k, x.segment<18>(q_index(k)));
   return q;
 }
 

@@ -28,8 +28,7 @@ struct StanceFootPosition {
   void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
                   Eigen::Matrix<T, kOutputSize, 1>& y) const {
     const multibody::Model& model = *data->model;
-    const multibody::VectorX<T> q =
-        ConfigurationFromKnot<T>(data->reference_quaternion[knots[j]], x, 0);
+    const multibody::VectorX<T> q = data->Configuration<T>(knots[j], x);
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     multibody::ForwardKinematics(model, work, q);
     y = multibody::FramePosition(model, work, foot_frames[j]);
