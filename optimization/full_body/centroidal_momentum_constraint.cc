@@ -4,6 +4,17 @@
 
 namespace caper::opt {
 
+namespace {
+
+// Consecutive intervals share a knot: the second starts where the first ends, so its h (and
+// ∂h) are the first's end values.
+bool SharesKnot(const CentroidalMomentumConstraint::Knot& previous,
+                const CentroidalMomentumConstraint::Knot& knot) {
+  return previous.q_next == knot.q && previous.v_next == knot.v;
+}
+
+}  // namespace
+
 CentroidalMomentumConstraint::CentroidalMomentumConstraint(
     std::string name, std::vector<std::string> variable_sets,
     std::shared_ptr<const FullBodyKnotData> data, std::vector<Knot> knots)
@@ -46,7 +57,11 @@ void CentroidalMomentumConstraint::Evaluate(const Eigen::Ref<const Eigen::Vector
   const Eigen::Vector3d weight = data_->model->TotalMass() * data_->model->gravity;
   for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
     const Knot& knot = knots_[j];
-    KnotTerms(x_local, knot.interval, knot.q, knot.v, h0_, nullptr, nullptr);
+    if (j > 0 && SharesKnot(knots_[j - 1], knot)) {
+      h0_ = h1_;
+    } else {
+      KnotTerms(x_local, knot.interval, knot.q, knot.v, h0_, nullptr, nullptr);
+    }
     KnotTerms(x_local, knot.interval + 1, knot.q_next, knot.v_next, h1_, nullptr, nullptr);
     out_ = (h1_ - h0_) / dt;
     out_.head<3>() -= weight;
@@ -84,8 +99,7 @@ void CentroidalMomentumConstraint::EvaluateJacobian(
   Eigen::Index v = 0;
   for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
     const Knot& knot = knots_[j];
-    // Consecutive intervals share a knot: reuse the previous interval's end.
-    if (j > 0 && knots_[j - 1].q_next == knot.q && knots_[j - 1].v_next == knot.v) {
+    if (j > 0 && SharesKnot(knots_[j - 1], knot)) {
       jx0_ = jx1_;
       jv0_ = jv1_;
     } else {
