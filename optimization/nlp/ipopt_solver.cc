@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <dlfcn.h>
+
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
@@ -290,10 +292,20 @@ void CheckWarmStart(const Program& program, const SolverResult& warm) {
   }
 }
 
+// OpenBLAS reads OPENBLAS_NUM_THREADS when it loads, before main; its setter is looked up at run
+// time so that another BLAS (or none found by that name) leaves the threads alone.
+void UseOneBlasThread() {
+  using SetThreads = void (*)(int);
+  if (void* symbol = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
+    reinterpret_cast<SetThreads>(symbol)(1);
+  }
+}
+
 }  // namespace
 
 SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) {
   program.Build();
+  if (options.single_threaded_blas) UseOneBlasThread();
   const bool exact_hessian = options.hessian == HessianMode::kExact ||
                              (options.hessian == HessianMode::kAuto && program.HasExactHessian());
   if (exact_hessian && !program.HasExactHessian()) {

@@ -38,6 +38,12 @@ struct SolverOptions {
   const SolverResult* warm_start = nullptr;
   /// Called after each iteration; return false to stop (status kUserStop).
   std::function<bool(const IterationInfo&)> iteration_callback;
+  /// Ipopt: run the process's OpenBLAS (MUMPS's BLAS) on one thread (openblas_set_num_threads,
+  /// when the loaded BLAS is OpenBLAS). MUMPS's fronts are small on these banded problems, and
+  /// OpenBLAS's second thread mostly spins between calls: measured on the double barrel roll
+  /// (phase_dt, 213 knots, alone on the 2-core VM) 178 CPU-s for a 105 s solve, against 103 CPU-s
+  /// for 104 s on one thread; a second solve or test beside it got the spinning core back.
+  bool single_threaded_blas = true;
 
   std::map<std::string, std::string> string_options;
   std::map<std::string, int> int_options;

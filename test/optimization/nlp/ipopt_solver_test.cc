@@ -1,5 +1,7 @@
 #include "optimization/nlp/ipopt_solver.h"
 
+#include <dlfcn.h>
+
 #include <gtest/gtest.h>
 
 #include "optimization/nlp/derivative_checker.h"
@@ -52,6 +54,25 @@ TEST(IpoptSolverTest, Hs071ExactHessian) {
         values[static_cast<Eigen::Index>(k)] * result.constraint_multipliers[nz.row];
   }
   EXPECT_LT(residual.lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+// SolverOptions::single_threaded_blas: the loaded OpenBLAS (Debian's libopenblas0, the BLAS
+// alternative scripts/install-deps installs) runs one thread after a solve.
+TEST(IpoptSolverTest, SolveRunsOpenBlasOnOneThread) {
+  using GetThreads = int (*)();
+  void* symbol = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
+  if (symbol == nullptr) GTEST_SKIP() << "the loaded BLAS is not OpenBLAS";
+  const auto threads = reinterpret_cast<GetThreads>(symbol);
+  Program program;
+  BuildHs071(program);
+  SolverOptions options = Quiet();
+  options.single_threaded_blas = false;
+  const int before = threads();
+  ExpectHs071(IpoptSolver().Solve(program, options));
+  EXPECT_EQ(threads(), before);  // left alone
+  options.single_threaded_blas = true;
+  ExpectHs071(IpoptSolver().Solve(program, options));
+  EXPECT_EQ(threads(), 1);
 }
 
 TEST(IpoptSolverTest, Hs071LimitedMemory) {
