@@ -78,13 +78,14 @@ class AnalyticDynamicsJacobianTpl {
   void Rnea(int knot, const RneaInput& in, Residual& y, RneaJacobian& jacobian) const {
     constexpr int n = kFbVelocitySize;
     const multibody::Model& model = *data_->model;
-    const T dt(data_->dt);
+    const double step = data_->Dt(knot);
+    const T dt(step);
     q_ = data_->Configuration<T>(knot, in);
     const KnotVelocity<T> v_k = in.template segment<n>(kFbKnotSize);
     const KnotVelocity<T> v_next = in.template segment<n>(kFbKnotSize + n);
     v_ = v_k;
-    a_ = KnotAcceleration<T>(v_k, v_next, data_->dt, data_->world_frame_step);
-    KnotAccelerationBaseTerms<T>(v_k, v_next, data_->dt, data_->world_frame_step, da_base_,
+    a_ = KnotAcceleration<T>(v_k, v_next, step, data_->world_frame_step);
+    KnotAccelerationBaseTerms<T>(v_k, v_next, step, data_->world_frame_step, da_base_,
                                  da_base_next_);
     multibody::ComputeRneaDerivativesAnalytic(model, ws_, q_, v_, a_, dtau_dq_, dtau_dv_);
     y = ws_.tau;

@@ -53,7 +53,6 @@ void CentroidalMomentumConstraint::GatherWrench(const Eigen::Ref<const Eigen::Ve
 
 void CentroidalMomentumConstraint::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_local,
                                             Eigen::Ref<Eigen::VectorXd> g) const {
-  const double dt = data_->dt;
   const Eigen::Vector3d weight = data_->model->TotalMass() * data_->model->gravity;
   for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
     const Knot& knot = knots_[j];
@@ -63,7 +62,7 @@ void CentroidalMomentumConstraint::Evaluate(const Eigen::Ref<const Eigen::Vector
       KnotTerms(x_local, knot.interval, knot.q, knot.v, h0_, nullptr, nullptr);
     }
     KnotTerms(x_local, knot.interval + 1, knot.q_next, knot.v_next, h1_, nullptr, nullptr);
-    out_ = (h1_ - h0_) / dt;
+    out_ = (h1_ - h0_) / data_->Dt(knot.interval);
     out_.head<3>() -= weight;
     for (int s = 0; s < static_cast<int>(knot.forces.size()); ++s) {
       GatherWrench(x_local, knot, s);
@@ -95,10 +94,10 @@ SparsityPattern CentroidalMomentumConstraint::JacobianPattern() const {
 
 void CentroidalMomentumConstraint::EvaluateJacobian(
     const Eigen::Ref<const Eigen::VectorXd>& x_local, Eigen::Ref<Eigen::VectorXd> values) const {
-  const double inv_dt = 1.0 / data_->dt;
   Eigen::Index v = 0;
   for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
     const Knot& knot = knots_[j];
+    const double inv_dt = 1.0 / data_->Dt(knot.interval);
     if (j > 0 && SharesKnot(knots_[j - 1], knot)) {
       jx0_ = jx1_;
       jv0_ = jv1_;

@@ -40,7 +40,8 @@ namespace caper::opt {
 /// Per-knot data the full-body functors read (shared by all sets of one transcription).
 struct FullBodyKnotData {
   const multibody::Model* model = nullptr;
-  double dt = 0.01;
+  double dt = 0.01;                                   // the knot step, unless interval_dt is set
+  std::vector<double> interval_dt;                    // per interval k = 0..N−1 (empty: dt)
   std::vector<Eigen::Matrix3d> reference_rotation;    // R_ref,k, k = 0..N
   std::vector<Eigen::Vector4d> reference_quaternion;  // its quaternion (x, y, z, w)
   std::vector<Eigen::Vector3d> reference_com;         // SRB COM p_ref,k
@@ -49,6 +50,9 @@ struct FullBodyKnotData {
   double joint_coulomb = 0.0;                         // f_c (N·m), 0 = off
   double coulomb_smoothing = 0.05;                    // ε (rad/s)
   bool world_frame_step = false;                      // the step of knot_step.h
+
+  /// The step of interval k (from knot k to k + 1).
+  double Dt(int k) const { return interval_dt.empty() ? dt : interval_dt[k]; }
 
   /// The model's q at knot k from its 18 knot coordinates (the first 18 entries of x).
   template <typename T, typename Derived>
@@ -75,7 +79,7 @@ struct InverseDynamicsResidual {
         x.template segment<kFbVelocitySize>(kFbKnotSize + kFbVelocitySize);
     const multibody::VectorX<T> v = v_fixed, v_next = v_next_fixed;
     const multibody::VectorX<T> a =
-        KnotAcceleration<T>(v_fixed, v_next_fixed, data->dt, data->world_frame_step);
+        KnotAcceleration<T>(v_fixed, v_next_fixed, data->Dt(knots[j]), data->world_frame_step);
     y = multibody::Rnea(model, FullBodyWorkspace<T>(model), q, v, a);
     if (data->joint_damping > 0.0 || data->joint_coulomb > 0.0) {
       using std::tanh;

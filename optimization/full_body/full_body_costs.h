@@ -6,6 +6,8 @@
 //       COM c against the SRB's p and the trunk orientation error δ_k = Log(R_ref,kᵀ R_k), the
 //       last twelve the joints against the final joint configuration),
 //   ε_τ |τ_k|²                                             (TorqueCost).
+// With knot steps that differ by phase (FullBodySettings::phase_dt) each term is weighted by
+// dt_k / dt, its interval's share of time, so that the sums stay the same integrals.
 
 #include <memory>
 #include <vector>
@@ -41,11 +43,12 @@ struct TrackingCost {
 
 struct TorqueCost {
   static constexpr int kInputSize = kFbJoints;
-  double weight = 1e-3;
+  std::vector<double> weights;  // ε_τ of each interval
 
   template <class T>
-  void operator()(const Eigen::Matrix<T, kInputSize, 1>& x, Eigen::Matrix<T, 1, 1>& y) const {
-    y[0] = T(weight) * x.squaredNorm();
+  void operator()(int k, const Eigen::Matrix<T, kInputSize, 1>& x,
+                  Eigen::Matrix<T, 1, 1>& y) const {
+    y[0] = T(weights[k]) * x.squaredNorm();
   }
 };
 

@@ -29,6 +29,7 @@
 #include "optimization/full_body/stance_foot_position.h"
 #include "optimization/full_body/timed_constraint_set.h"
 #include "optimization/full_body/timed_cost_term.h"
+#include "optimization/jump_task/jump_task_validator.h"
 #include "optimization/nlp/knot_cost_term.h"
 #include "optimization/nlp/partial_hessian_knot_set.h"
 
@@ -75,6 +76,17 @@ FullBodyTranscription::FullBodyTranscription(const multibody::Model& model, cons
   }
   if (!(options_.dt > 0.0)) Fail("dt must be positive (or 0: the task's)");
   reference.Validate();
+  // The caller's dt is one step for every phase; dt 0 takes the task's, phase_dt included.
+  if (options.dt != 0.0 || task.full_body.phase_dt.empty()) {
+    phase_dt_.assign(reference.durations.size(), options_.dt);
+  } else {
+    phase_dt_ = FullBodyKnotSteps(task);
+    if (phase_dt_.size() != reference.durations.size()) {
+      Fail("full_body.phase_dt needs a reference with the task's " +
+           std::to_string(phase_dt_.size()) + " phases, got " +
+           std::to_string(reference.durations.size()));
+    }
+  }
   for (const std::string& foot : reference.feet) {
     const std::string frame = foot + "_foot";
     if (!model.HasFrame(frame)) Fail("no frame '" + frame + "' for foot " + foot);
@@ -105,11 +117,17 @@ void FullBodyTranscription::BuildSchedule(const FullBodyReference& reference) {
   std::vector<double> phase_start(num_phases, 0.0);
   for (int i = 0; i < num_phases; ++i) {
     phase_knots_.push_back(
-        std::max(1, static_cast<int>(std::lround(reference.durations[i] / options_.dt))));
+        std::max(1, static_cast<int>(std::lround(reference.durations[i] / phase_dt_[i]))));
     if (i > 0) phase_start[i] = phase_start[i - 1] + reference.durations[i - 1];
-    for (int m = 0; m < phase_knots_[i]; ++m) interval_phase_.push_back(i);
+    for (int m = 0; m < phase_knots_[i]; ++m) {
+      interval_phase_.push_back(i);
+      interval_dt_.push_back(phase_dt_[i]);
+    }
   }
   num_intervals_ = static_cast<int>(interval_phase_.size());
+  plan_times_.assign(1, 0.0);
+  for (const double h : interval_dt_) plan_times_.push_back(plan_times_.back() + h);
+  output_dt_ = *std::min_element(phase_dt_.begin(), phase_dt_.end());
   if (stance_[0].empty()) Fail("the first phase must have feet in stance");
   // Feet may only lift off: a foot in stance in phase i was in stance in every earlier phase.
   for (int i = 1; i < num_phases; ++i) {
@@ -130,6 +148,7 @@ void FullBodyTranscription::BuildSchedule(const FullBodyReference& reference) {
   FullBodyKnotData& d = *data_;
   d.model = &model_;
   d.dt = options_.dt;
+  d.interval_dt = interval_dt_;
   d.world_frame_step = options_.world_frame_step;
   if (task_.full_body.joint_friction) {
     const a1::A1Parameters a1;
@@ -209,9 +228,9 @@ void FullBodyTranscription::AddVariables(const FullBodyReference& reference) {
     }
     if (k > 0) {
       const Eigen::Matrix3d& r0 = d.reference_rotation[k - 1];
-      v_init.segment<3>(18 * k) =
-          r.transpose() * (d.reference_com[k] - d.reference_com[k - 1]) / options_.dt;
-      v_init.segment<3>(18 * k + 3) = math::Log(Eigen::Matrix3d(r0.transpose() * r)) / options_.dt;
+      const double h = interval_dt_[k - 1];
+      v_init.segment<3>(18 * k) = r.transpose() * (d.reference_com[k] - d.reference_com[k - 1]) / h;
+      v_init.segment<3>(18 * k + 3) = math::Log(Eigen::Matrix3d(r0.transpose() * r)) / h;
     }
   }
   // The final orientation near the SRB's at touchdown: the paper's final configuration q_N = q_N^d
@@ -331,9 +350,10 @@ void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& r
   // Velocities: the step of knot_step.h from q_{k−1} to q_k (the integration residual's), v_0 = 0.
   v_init.head(18).setZero();
   for (int k = 1; k < n; ++k) {
+    const double h = interval_dt_[k - 1];
     v_init.segment<18>(18 * k) =
-        (options_.world_frame_step ? KnotStepVelocity(q[k - 1], q[k], options_.dt, true)
-                                   : multibody::Difference(model_, q[k - 1], q[k]) / options_.dt);
+        (options_.world_frame_step ? KnotStepVelocity(q[k - 1], q[k], h, true)
+                                   : multibody::Difference(model_, q[k - 1], q[k]) / h);
   }
   // Optionally (FullBodyOptions::initial_forces_from_reference): the forces from the reference
   // (the SRB's at the interval's midpoint), inside the friction pyramid and the normal-force
@@ -612,9 +632,11 @@ void FullBodyTranscription::AddCosts() {
   tracking.data = data_;
   const int n = num_knots();
   Eigen::MatrixXi inputs(18, n - 1);
+  // Weighted by each interval's share of time (full_body_costs.h); the terminal term is not.
   for (int k = 1; k < n; ++k) {
     tracking.knots.push_back(k);
-    tracking.weights.push_back(k == n - 1 ? s.weight_terminal : s.weight_configuration);
+    tracking.weights.push_back(k == n - 1 ? s.weight_terminal
+                                          : s.weight_configuration * TimeShare(k - 1));
     for (int r = 0; r < 18; ++r) inputs(r, k - 1) = q_index(k) + r;
   }
   program_.AddCostTerm(std::make_unique<TimedCostTerm>(
@@ -622,12 +644,14 @@ void FullBodyTranscription::AddCosts() {
                                                        std::move(tracking), options_.exact_hessian),
       timer_));
   Eigen::MatrixXi tau_inputs(12, num_intervals_);
+  TorqueCost torque;
   for (int k = 0; k < num_intervals_; ++k) {
     for (int r = 0; r < 12; ++r) tau_inputs(r, k) = tau_index(k) + r;
+    torque.weights.push_back(s.weight_torque * TimeShare(k));
   }
   program_.AddCostTerm(std::make_unique<TimedCostTerm>(
-      std::make_unique<KnotCostTerm<TorqueCost, 12>>(
-          "fb_torque", sets_, tau_inputs, TorqueCost{s.weight_torque}, options_.exact_hessian),
+      std::make_unique<KnotCostTerm<TorqueCost, 12>>("fb_torque", sets_, tau_inputs,
+                                                     std::move(torque), options_.exact_hessian),
       timer_));
 }
 
@@ -636,7 +660,7 @@ Eigen::VectorXd FullBodyTranscription::Configuration(const Eigen::VectorXd& x, i
   return q;
 }
 
-JointPlan FullBodyTranscription::PlanFromSolution(const Eigen::VectorXd& x) const {
+JointPlan FullBodyTranscription::KnotPlan(const Eigen::VectorXd& x) const {
   const int n = num_knots();
   const int nf = static_cast<int>(foot_frames_.size());
   JointPlan plan;
@@ -649,7 +673,7 @@ JointPlan FullBodyTranscription::PlanFromSolution(const Eigen::VectorXd& x) cons
   plan.foot_positions.resize(3 * nf, n);
   plan.foot_velocities.resize(3 * nf, n);
   plan.contact_forces = Eigen::MatrixXd::Zero(3 * nf, n);
-  plan.posing_time = (num_intervals_ - pre_landing_) * options_.dt;
+  plan.posing_time = plan_times_[num_intervals_ - pre_landing_];
   multibody::Data work(model_);
   for (int k = 0; k < n; ++k) {
     plan.q.col(k) = Configuration(x, k);
@@ -678,8 +702,41 @@ JointPlan FullBodyTranscription::PlanFromSolution(const Eigen::VectorXd& x) cons
   return plan;
 }
 
+JointPlan FullBodyTranscription::PlanFromSolution(const Eigen::VectorXd& x) const {
+  JointPlan knots = KnotPlan(x);
+  if (std::all_of(interval_dt_.begin(), interval_dt_.end(),
+                  [this](double h) { return h == output_dt_; })) {
+    knots.dt = output_dt_;  // which phase_dt may set for every phase
+    return knots;
+  }
+  // Knot steps that differ by phase: every column on the grid of the smallest step, linearly
+  // between the knots, as TrajectoryInterpolator reads a plan (so the controllers see the same
+  // references); the base quaternion is normalized.
+  const auto matrices = [](auto& p) {
+    return std::array{
+        &p.q, &p.v, &p.joint_torques, &p.foot_positions, &p.foot_velocities, &p.contact_forces};
+  };
+  JointPlan plan = knots;
+  plan.dt = output_dt_;
+  const int samples = static_cast<int>(std::lround(plan_times_.back() / output_dt_)) + 1;
+  const auto from = matrices(knots);
+  const auto to = matrices(plan);
+  for (Eigen::MatrixXd* m : to) m->resize(m->rows(), samples);
+  int k = 0;
+  for (int j = 0; j < samples; ++j) {
+    const double t = j * output_dt_;
+    while (k + 1 < num_intervals_ && plan_times_[k + 1] <= t + 1e-9 * output_dt_) ++k;
+    const double u = std::clamp((t - plan_times_[k]) / interval_dt_[k], 0.0, 1.0);
+    for (std::size_t m = 0; m < to.size(); ++m) {
+      to[m]->col(j) = (1.0 - u) * from[m]->col(k) + u * from[m]->col(k + 1);
+    }
+    plan.q.col(j).segment<4>(3).normalize();
+  }
+  return plan;
+}
+
 double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) const {
-  const JointPlan plan = PlanFromSolution(x);
+  const JointPlan plan = KnotPlan(x);
   multibody::Data work(model_);
   multibody::Matrix6X<double> jacobian(6, model_.nv);
   double worst = 0.0;
@@ -687,8 +744,8 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
     const Eigen::VectorXd q = plan.q.col(k);
     const Eigen::VectorXd v = plan.v.col(k);
     const Eigen::VectorXd v_next = plan.v.col(k + 1);
-    const Eigen::VectorXd a =
-        KnotAcceleration<double>(v, v_next, options_.dt, options_.world_frame_step);
+    const double h = interval_dt_[k];
+    const Eigen::VectorXd a = KnotAcceleration<double>(v, v_next, h, options_.world_frame_step);
     Eigen::VectorXd residual = multibody::Rnea(model_, work, q, v, a);
     residual.tail(12) -= plan.joint_torques.col(k);
     for (int i = 0; i < 12; ++i) {
@@ -706,10 +763,10 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
     if (options_.base_dynamics == FullBodyBaseDynamics::kMomentumBalance) {
       // The base rows are the momentum balance: (h_{k+1} − h_k)/dt − m g − Σ_s wrench_s.
       const Eigen::VectorXd q_next = plan.q.col(k + 1);
-      const multibody::Vector6<double> h = multibody::CentroidalMomentum(model_, work, q, v);
+      const multibody::Vector6<double> momentum = multibody::CentroidalMomentum(model_, work, q, v);
       const Eigen::Vector3d com = work.com;
       multibody::Vector6<double> balance =
-          (multibody::CentroidalMomentum(model_, work, q_next, v_next) - h) / options_.dt;
+          (multibody::CentroidalMomentum(model_, work, q_next, v_next) - momentum) / h;
       balance.head<3>() -= model_.TotalMass() * model_.gravity;
       multibody::ForwardKinematics(model_, work, q);
       multibody::UpdateFramePlacements(model_, work);
@@ -724,8 +781,8 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
     }
     worst = std::max(worst, residual.lpNorm<Eigen::Infinity>());
     const Eigen::VectorXd predicted = options_.world_frame_step
-                                          ? KnotStepConfiguration(q, v_next, options_.dt, true)
-                                          : multibody::Integrate(model_, q, v_next, options_.dt);
+                                          ? KnotStepConfiguration(q, v_next, h, true)
+                                          : multibody::Integrate(model_, q, v_next, h);
     worst = std::max(
         worst,
         multibody::Difference(model_, predicted, plan.q.col(k + 1)).lpNorm<Eigen::Infinity>());

@@ -17,9 +17,11 @@
 
 namespace caper::opt {
 
-/// Problem (5) of §II-C on the multibody model, transcribed at a fixed step dt.
+/// Problem (5) of §II-C on the multibody model, transcribed at a knot step dt_i per phase (the
+/// task's full_body.dt, or its phase_dt where given; one step for all when the caller sets
+/// FullBodyOptions::dt).
 ///
-/// Knots k = 0..N, N = Σ_i N_i with N_i = max(1, round(T_i/dt)) from the SRB timings; the SRB
+/// Knots k = 0..N, N = Σ_i N_i with N_i = max(1, round(T_i/dt_i)) from the SRB timings; the SRB
 /// reference is rescaled to the rounded phase times (knot m of phase i reads the reference at
 /// t = Σ_{j<i} T_j + (m/N_i)·T_i). Interval k (from knot k to k+1) belongs to the phase that holds
 /// it; its stance feet are that phase's.
@@ -57,7 +59,9 @@ class FullBodyTranscription {
   const multibody::Model& model() const { return model_; }
   int num_intervals() const { return num_intervals_; }  // N
   int num_knots() const { return num_intervals_ + 1; }
-  double dt() const { return options_.dt; }
+  double dt() const { return options_.dt; }  // the base step (phases without phase_dt)
+  /// dt_k of interval k = 0..N−1 (its phase's step).
+  double interval_dt(int k) const { return interval_dt_[k]; }
   const std::vector<int>& phase_knots() const { return phase_knots_; }  // N_i
   int pre_landing_knots() const { return pre_landing_; }
   /// Phase of interval k (k = 0..N−1); the last phase for k = N.
@@ -76,8 +80,11 @@ class FullBodyTranscription {
   /// The model configuration (nq, quaternion) of knot k at x.
   Eigen::VectorXd Configuration(const Eigen::VectorXd& x, int k) const;
   /// The plan the controllers consume, at x (τ at knot N repeats τ_{N−1}; forces at knot N are
-  /// zero; posing_time = (N − a)·dt).
+  /// zero; posing_time = the time of knot N − a). With steps that differ by phase it is sampled
+  /// at the smallest, linearly between the knots (as TrajectoryInterpolator reads it).
   JointPlan PlanFromSolution(const Eigen::VectorXd& x) const;
+  /// The same with one column per knot (JointPlan::dt is then the base step only).
+  JointPlan KnotPlan(const Eigen::VectorXd& x) const;
   /// The worst residual of (4) (its base rows as the momentum balance with kMomentumBalance) and
   /// of the integration step at x, recomputed in double from the plan with the model's RNEA,
   /// FrameJacobian and CentroidalMomentum (independent of the transcription's functors).
@@ -95,6 +102,8 @@ class FullBodyTranscription {
   void AddStanceAndContact(const FullBodyReference& reference);
   void AddGeometry();
   void AddCosts();
+  /// dt_k / dt: interval k's weight in the cost sums (full_body_costs.h).
+  double TimeShare(int k) const { return interval_dt_[k] / options_.dt; }
 
   const multibody::Model& model_;
   JumpTask task_;
@@ -106,6 +115,10 @@ class FullBodyTranscription {
   std::vector<int> foot_frames_;
   std::vector<int> phase_knots_;
   std::vector<int> interval_phase_;
+  std::vector<double> phase_dt_;          // dt_i per phase
+  std::vector<double> interval_dt_;       // dt_k per interval
+  std::vector<double> plan_times_;        // the plan's time of each knot (k = 0..N)
+  double output_dt_ = 0.0;                // the plan's sample step: the smallest dt_i
   std::vector<double> knot_times_;        // the reference time each knot reads (k = 0..N)
   std::vector<std::vector<int>> stance_;  // per phase
   std::vector<std::vector<int>> force_index_;

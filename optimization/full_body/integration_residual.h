@@ -47,7 +47,7 @@ struct IntegrationResidual {
   void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
                   Eigen::Matrix<T, kOutputSize, 1>& y) const {
     const int k = knots[j];
-    const T dt(data->dt);
+    const T dt(data->Dt(k));
     const Eigen::Matrix<T, 3, 1> p0 = x.template segment<3>(0);
     const Eigen::Matrix<T, 3, 1> d0 = x.template segment<3>(3);
     const Eigen::Matrix<T, 3, 1> p1 = x.template segment<3>(kFbKnotSize);

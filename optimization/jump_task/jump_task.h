@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace caper::opt {
@@ -56,6 +57,10 @@ struct FullBodySettings {
   double min_normal_force = 5.0;           // F_min (N)
   /// Knot step of problem (5) (s): the paper's 10 ms; a fast flip may need less.
   double dt = 0.01;
+  /// Knot steps of single phases (schedule phase name, s) in place of dt there: a flip needs
+  /// fine knots only where its last push turns it. Every step in use is an integer multiple of
+  /// the smallest, the plan's output step (JointPlan::dt).
+  std::vector<std::pair<std::string, double>> phase_dt;
   /// The transcription for fast flips: the base on SO(3) × R³ and the base rows of (4) as the
   /// centroidal momentum balance (FullBodyOptions::world_frame_step and kMomentumBalance).
   bool momentum_transcription = false;

@@ -205,7 +205,7 @@ void ReadFullBody(const Reader& r, const YAML::Node& node, const std::string& pa
                   FullBodySettings* fb) {
   r.ExpectKeys(node, path,
                {"pre_landing_knots", "final_joint_angles", "weights", "min_normal_force",
-                "joint_friction", "dt", "momentum_transcription"});
+                "joint_friction", "dt", "phase_dt", "momentum_transcription"});
   using N = const YAML::Node&;
   using P = const std::string&;
   r.IfPresent(node, path, "pre_landing_knots",
@@ -217,6 +217,13 @@ void ReadFullBody(const Reader& r, const YAML::Node& node, const std::string& pa
   r.IfPresent(node, path, "joint_friction",
               [&](N n, P p) { fb->joint_friction = r.Boolean(n, p); });
   r.IfPresent(node, path, "dt", [&](N n, P p) { fb->dt = r.Number(n, p); });
+  r.IfPresent(node, path, "phase_dt", [&](N n, P p) {
+    if (!n.IsMap()) r.Fail(n.Mark(), p, "expected a mapping of phase names to steps (s)");
+    for (const auto& kv : n) {
+      const std::string phase = kv.first.Scalar();
+      fb->phase_dt.emplace_back(phase, r.Number(kv.second, Reader::Child(p, phase)));
+    }
+  });
   r.IfPresent(node, path, "momentum_transcription",
               [&](N n, P p) { fb->momentum_transcription = r.Boolean(n, p); });
   r.IfPresent(node, path, "weights", [&](N w, P wp) {

@@ -143,6 +143,30 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
   if (!(fb.dt >= 0.002 && fb.dt <= 0.05)) {
     return JumpTaskProblem{"full_body.dt", "must be in [0.002, 0.05] s, got " + Num(fb.dt)};
   }
+  std::set<std::string> stepped;
+  for (const auto& [phase, step] : fb.phase_dt) {
+    const std::string key = "full_body.phase_dt." + phase;
+    const bool known = std::any_of(task.phases.begin(), task.phases.end(),
+                                   [&](const ContactPhase& p) { return p.name == phase; });
+    if (!known) return JumpTaskProblem{key, "no schedule phase is named '" + phase + "'"};
+    if (!stepped.insert(phase).second) return JumpTaskProblem{key, "given twice"};
+    if (!(step >= 0.002 && step <= 0.05)) {
+      return JumpTaskProblem{key, "must be in [0.002, 0.05] s, got " + Num(step)};
+    }
+  }
+  // The plan is written at the smallest step; the others must put their knots on its grid.
+  const std::vector<double> steps = FullBodyKnotSteps(task);
+  if (steps.empty()) return std::nullopt;
+  const double finest = *std::min_element(steps.begin(), steps.end());
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const double ratio = steps[i] / finest;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+      const std::string phase = task.phases[i].name;
+      return JumpTaskProblem{stepped.count(phase) ? "full_body.phase_dt." + phase : "full_body.dt",
+                             "knot step " + Num(steps[i]) + " s of phase '" + phase +
+                                 "' is not a multiple of the smallest, " + Num(finest) + " s"};
+    }
+  }
   return std::nullopt;
 }
 
@@ -255,6 +279,18 @@ int SurfaceIndexAt(const JumpTask& task, double x, double y) {
 double TerrainHeightAt(const JumpTask& task, double x, double y) {
   const int i = SurfaceIndexAt(task, x, y);
   return i < 0 ? 0.0 : task.platforms[i].top();
+}
+
+std::vector<double> FullBodyKnotSteps(const JumpTask& task) {
+  std::vector<double> steps;
+  for (const ContactPhase& phase : task.phases) {
+    double step = task.full_body.dt;
+    for (const auto& [name, value] : task.full_body.phase_dt) {
+      if (name == phase.name) step = value;
+    }
+    steps.push_back(step);
+  }
+  return steps;
 }
 
 std::optional<JumpTaskProblem> FindJumpTaskProblem(const JumpTask& task) {

@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "optimization/jump_task/jump_task.h"
 
@@ -20,6 +21,10 @@ struct JumpTaskProblem {
 /// size, COM heights above the clearance, and (when foot workspaces are given) the start feet over
 /// the surface under the start COM and the landing feet over the surface under the target COM.
 std::optional<JumpTaskProblem> FindJumpTaskProblem(const JumpTask& task);
+
+/// The full-body knot step of each schedule phase: full_body.phase_dt where it names the phase,
+/// full_body.dt elsewhere.
+std::vector<double> FullBodyKnotSteps(const JumpTask& task);
 
 /// Throws std::invalid_argument "<source>: <key>: <message>" on the first problem found.
 void ValidateJumpTask(const JumpTask& task);

@@ -83,6 +83,80 @@ TEST(FullBodyTranscriptionTest, TheTaskSetsTheKnotStepAndTheTranscription) {
   EXPECT_TRUE(has_set(from_own, "fb_dynamics"));
 }
 
+// full_body.phase_dt: the stance at 10 ms and the flight at 20 ms. Each interval reads its own
+// step (the guess, the integration and dynamics rows, MaxDynamicsResidual's recomputation), and
+// the plan is sampled on the 10 ms grid, linearly between the flight's knots.
+TEST(FullBodyTranscriptionTest, PhaseKnotStepsSetEachPhasesKnotsAndThePlanGrid) {
+  const multibody::Model model = A1Model();
+  JumpTask task = HopTask(2);
+  task.full_body.dt = 0.01;
+  task.full_body.phase_dt = {{"flight", 0.02}};
+  const FullBodyReference reference = HopReference(model, 0.134, 0.166);
+  FullBodyTranscription t(model, task, reference, {});
+  ASSERT_EQ(t.phase_knots(), (std::vector<int>{13, 8}));  // round(13.4), round(8.3)
+  EXPECT_EQ(t.interval_dt(12), 0.01);
+  EXPECT_EQ(t.interval_dt(13), 0.02);
+
+  Program& program = t.program();
+  program.Build();
+  const Eigen::VectorXd x0 = program.InitialValues();
+  Eigen::VectorXd g(program.num_constraints());
+  program.EvaluateConstraints(x0, g);
+  // The guess steps from knot to knot with the interval's dt, as the integration rows do.
+  const int integration = program.ConstraintOffset("fb_integration");
+  EXPECT_LT(g.segment(integration, 18 * t.num_intervals()).lpNorm<Eigen::Infinity>(), 1e-9);
+  // The dynamics rows are (4) at each interval's step, as MaxDynamicsResidual recomputes it.
+  const int dynamics = program.ConstraintOffset("fb_dynamics");
+  const double worst = g.segment(dynamics, 18 * t.num_intervals()).lpNorm<Eigen::Infinity>();
+  EXPECT_GT(worst, 1.0);  // the guess is not dynamically consistent
+  EXPECT_NEAR(t.MaxDynamicsResidual(x0), worst, 1e-9 * worst);
+  // So are the momentum-balance base rows.
+  task.full_body.momentum_transcription = true;
+  FullBodyTranscription m(model, task, reference, {});
+  Program& balance = m.program();
+  balance.Build();
+  const Eigen::VectorXd xm = balance.InitialValues();
+  Eigen::VectorXd gm(balance.num_constraints());
+  balance.EvaluateConstraints(xm, gm);
+  const double worst_joint =
+      gm.segment(balance.ConstraintOffset("fb_dynamics"), 12 * m.num_intervals())
+          .lpNorm<Eigen::Infinity>();
+  const double worst_base =
+      gm.segment(balance.ConstraintOffset("fb_momentum"), 6 * m.num_intervals())
+          .lpNorm<Eigen::Infinity>();
+  EXPECT_GT(worst_base, 1.0);
+  EXPECT_NEAR(m.MaxDynamicsResidual(xm), std::max(worst_joint, worst_base),
+              1e-9 * std::max(worst_joint, worst_base));
+  task.full_body.momentum_transcription = false;
+
+  const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
+  EXPECT_TRUE(DerivativeChecker(1e-6).Check(program, x).Passed(1e-5));
+  const JointPlan knots = t.KnotPlan(x);
+  const JointPlan plan = t.PlanFromSolution(x);
+  EXPECT_EQ(plan.dt, 0.01);
+  ASSERT_EQ(plan.num_knots(), 13 + 2 * 8 + 1);
+  EXPECT_NEAR(plan.posing_time, 0.13 + (8 - 2) * 0.02, 1e-12);  // knot N − a, a = 2
+  for (int k = 0; k < t.num_knots(); ++k) {
+    const int j = k <= 13 ? k : 13 + 2 * (k - 13);
+    EXPECT_LT((plan.q.col(j) - knots.q.col(k)).norm(), 1e-12) << k;
+    EXPECT_LT((plan.foot_positions.col(j) - knots.foot_positions.col(k)).norm(), 1e-12) << k;
+    if (k > 13) {  // a flight midpoint: the mean of its knots (joints; the base's quaternion
+                   // normalized)
+      const Eigen::VectorXd mean = 0.5 * (knots.v.col(k - 1) + knots.v.col(k));
+      EXPECT_LT((plan.v.col(j - 1) - mean).norm(), 1e-12) << k;
+      EXPECT_NEAR(plan.q.col(j - 1).segment<4>(3).norm(), 1.0, 1e-12);
+    }
+  }
+
+  // The caller's dt is one step for every phase.
+  FullBodyOptions uniform;
+  uniform.dt = 0.02;
+  FullBodyTranscription u(model, task, reference, uniform);
+  EXPECT_EQ(u.phase_knots(), (std::vector<int>{7, 8}));
+  EXPECT_EQ(u.interval_dt(0), 0.02);
+  EXPECT_EQ(u.PlanFromSolution(u.program().InitialValues()).dt, 0.02);
+}
+
 TEST(FullBodyTranscriptionTest, DerivativesOfEveryBlockMatchFiniteDifferences) {
   const multibody::Model model = A1Model();
   FullBodyOptions options = ReducedOptions();

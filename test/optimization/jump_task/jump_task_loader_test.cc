@@ -228,6 +228,37 @@ TEST(JumpTaskLoaderTest, BadInputNamesFileLineAndKey) {
   }
 }
 
+TEST(JumpTaskLoaderTest, PhaseKnotStepsNameTheirPhases) {
+  const JumpTask t = ParseJumpTask(WithLine(29, "  dt: 0.01\n  phase_dt: {left: 0.005}"), "t.yaml");
+  ASSERT_EQ(t.full_body.phase_dt.size(), 1u);
+  EXPECT_EQ(t.full_body.phase_dt[0].first, "left");
+  EXPECT_EQ(FullBodyKnotSteps(t), (std::vector<double>{0.01, 0.005, 0.01}));
+  EXPECT_EQ(FullBodyKnotSteps(ParseJumpTask(kValid, "t.yaml")),
+            (std::vector<double>{0.005, 0.005, 0.005}));
+  struct Case {
+    const char* text;  // replaces line 29; phase_dt is then on line 30
+    const char* message;
+  };
+  const Case cases[] = {
+      {"  dt: 0.01\n  phase_dt: {right: 0.005}",
+       "t.yaml:30: full_body.phase_dt.right: no schedule phase is named 'right'"},
+      {"  dt: 0.01\n  phase_dt: {left: 0.001}",
+       "t.yaml:30: full_body.phase_dt.left: must be in [0.002, 0.05] s, got 0.001"},
+      {"  dt: 0.01\n  phase_dt: {left: fast}",
+       "t.yaml:30: full_body.phase_dt.left: expected a number, got 'fast'"},
+      {"  dt: 0.01\n  phase_dt: [0.005]",
+       "t.yaml:30: full_body.phase_dt: expected a mapping of phase names to steps (s)"},
+      // The plan's grid is the smallest step: 0.01 s is 2.5 steps of 0.004 s.
+      {"  dt: 0.01\n  phase_dt: {left: 0.004}",
+       "t.yaml:29: full_body.dt: knot step 0.01 s of phase 'both' is not a multiple of the "
+       "smallest, 0.004 s"},
+      {"  dt: 0.004\n  phase_dt: {left: 0.01}",
+       "t.yaml:30: full_body.phase_dt.left: knot step 0.01 s of phase 'left' is not a multiple of "
+       "the smallest, 0.004 s"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(ErrorOf(WithLine(29, c.text)), c.message) << c.text;
+}
+
 TEST(JumpTaskLoaderTest, MissingTopLevelKeyPointsAtTheDocument) {
   EXPECT_EQ(ErrorOf(WithLine(14, "")), "t.yaml:1: missing required key 'total_time'");
   EXPECT_EQ(ErrorOf(WithLine(6, "  rotation_vector: [0, 0, 1]")),
