@@ -1,5 +1,7 @@
 #include "examples/cli/ablate_command.h"
 
+#include "examples/cli/run_command.h"
+
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -7,6 +9,7 @@
 
 #include "examples/ablation/ablation.h"
 #include "examples/cli/jump_run.h"
+#include "examples/cli/run_command.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
 
 namespace caper::cli {
@@ -126,8 +129,10 @@ void AddAblateCommand(CLI::App& app) {
                       "A built-in task name or a YAML file (default per ablation)");
   command->add_option("--out", a->out, "Output folder (default: out/ablate_ABLATION_TASK)");
   command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase");
-  command->add_option("--dt", a->dt,
-                      "Full-body knot step in seconds (default: the task's, 0.01 unless it says)");
+  command
+      ->add_option("--dt", a->dt,
+                   "Full-body knot step in seconds for every phase (default 0: the task's)")
+      ->check(KnotStepValidator());
   command->add_option("--max-solve-time", a->max_solve_time,
                       "Wall-time limit of each full-body solve in seconds (default 600)");
   command->add_flag("--no-cache", a->no_cache, "Solve the standard plan again");

@@ -1,5 +1,8 @@
 // caper: the command-line tool. Subcommands register themselves with Add<Name>Command(app).
-// Bad input inside a subcommand prints one line on stderr and exits with code 2.
+// Bad input, in a subcommand or on the command line, prints one line on stderr and exits with
+// code 2.
+
+#include <iostream>
 
 #include <CLI/CLI.hpp>
 
@@ -23,8 +26,13 @@ int main(int argc, char** argv) {
   caper::cli::AddAblateCommand(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a subcommand's exit code (it printed its own line)
   } catch (const CLI::Error& e) {
-    return app.exit(e);
+    // --help prints and exits 0; a bad argument is bad input like any other: one line, code 2.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::cerr << "caper: " << e.what() << "\n";
+    return 2;
   }
   return 0;
 }

@@ -42,8 +42,8 @@ void AddPlanningOptions(CLI::App* command, RunArguments* a) {
   command->add_flag("--no-cache", a->no_cache, "Solve again even if the folder's plans match");
   command
       ->add_option("--dt", a->dt,
-                   "Full-body knot step in seconds (default: the task's, 0.01 unless it says)")
-      ->check(CLI::Range(0.002, 0.05));
+                   "Full-body knot step in seconds for every phase (default 0: the task's)")
+      ->check(KnotStepValidator());
   command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase")
       ->check(CLI::PositiveNumber);
   command
@@ -158,6 +158,18 @@ void Exit(int code) {
 }
 
 }  // namespace
+
+CLI::Validator KnotStepValidator() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        double dt = -1.0;
+        if (!CLI::detail::lexical_cast(text, dt) || !(dt == 0.0 || (dt >= 0.002 && dt <= 0.05))) {
+          return "Value " + text + " is neither 0 (the task's steps) nor in [0.002, 0.05] s";
+        }
+        return "";
+      },
+      "0 OR [0.002, 0.05]");
+}
 
 void AddRunCommand(CLI::App& app) {
   auto a = std::make_shared<RunArguments>();

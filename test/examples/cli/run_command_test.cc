@@ -105,6 +105,15 @@ TEST(RunCommandErrorsTest, BadInputExitsTwoWithOneLine) {
   EXPECT_NE(r.err.find("no_such_task"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 
+  // A bad command-line value: one line naming the option, code 2 (not CLI11's own codes).
+  for (const char* args :
+       {"run lateral_jump --dt 1", "ablate timing --dt 0.001", "optimize lateral_jump --dt fast"}) {
+    r = RunCaper(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(r.err.rfind("caper: --dt: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+
   r = RunCaper("simulate /nonexistent/caper_run");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "caper simulate: /nonexistent/caper_run: no such run folder\n");
