@@ -77,5 +77,33 @@ TEST(FullBodySolveTest, VerticalHopSatisfiesDynamicsAndLimits) {
               result.evaluation.derivative_s, result.evaluation.derivative_calls);
 }
 
+// full_body.phase_dt: the same hop with its stance at 10 ms and its flight at 20 ms. The solution
+// satisfies (4) and the integration at each interval's own step (MaxDynamicsResidual recomputes
+// them knot by knot), and the plan comes on the 10 ms grid within the limits.
+TEST(FullBodySolveTest, HopWithKnotStepsPerPhaseSatisfiesDynamicsAndLimits) {
+  const multibody::Model model = A1Model();
+  JumpTask task = HopTask(3);
+  task.full_body.dt = 0.01;
+  task.full_body.phase_dt = {{"flight", 0.02}};
+  FullBodyOptions options = ReducedOptions();
+  options.dt = 0.0;  // the task's steps
+  const FullBodyResult result =
+      SolveFullBody(model, task, HopReference(model, 0.16, 0.16), options);
+  ASSERT_TRUE(result.ok()) << ToString(result.solver.status) << " " << result.solver.backend_status
+                           << " viol " << result.solver.max_constraint_violation;
+  EXPECT_EQ(result.num_knots, 16 + 8 + 1);
+  EXPECT_LE(result.solver.max_constraint_violation, 1e-6);
+  EXPECT_LE(result.max_dynamics_residual, 1e-6);
+  const JointPlan& plan = result.plan;
+  EXPECT_EQ(plan.dt, 0.01);
+  ASSERT_EQ(plan.num_knots(), 16 + 2 * 8 + 1);
+  EXPECT_NEAR(plan.posing_time, 0.16 + 5 * 0.02, 1e-12);  // knot N − 3
+  const a1::A1Parameters a1;
+  const double tol = 1e-6;
+  EXPECT_LE(plan.joint_torques.cwiseAbs().maxCoeff(), a1.max_joint_torque + tol);
+  EXPECT_LE(plan.v.bottomRows(12).cwiseAbs().maxCoeff(), a1.max_joint_speed + tol);
+  EXPECT_GT(plan.q.row(2).maxCoeff() - plan.q(2, 0), 0.05);
+}
+
 }  // namespace
 }  // namespace caper::opt
