@@ -43,7 +43,8 @@ void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerO
 
 /// The second block of Fig. 2: solves the full-body trajectory optimization (§II-C, problem (5))
 /// for its task, referenced and initialized from the SRB plan on its input, and offers the joint
-/// plan the controllers track (knots every dt: the task's, 10 ms unless it says). The plan is
+/// plan the controllers track (samples every dt: the task's, 10 ms unless it says, or the
+/// smallest of its phase_dt steps). The plan is
 /// computed when first asked for and cached until the input plan or the task changes.
 ///
 /// Ports: input `srb_plan` (abstract opt::SrbPlan); output `joint_plan` (abstract
