@@ -16,7 +16,9 @@ namespace caper::ablation {
 /// segment and Remark 4's landing extension from the full-body planner's options, so that the
 /// two planners differ only in how they turn the SRB plan into joint trajectories.
 struct SrbKinematicsPlannerOptions {
-  double dt = 0.0;             ///< knot step (s), as the full-body problem's; 0: the task's
+  /// Knot step (s), as the full-body problem's; 0: the task's full_body.dt. One step for every
+  /// phase: a task's phase_dt is not applied, so the baseline's a pre-landing knots span a·dt.
+  double dt = 0.0;
   int pre_landing_knots = -1;  ///< a (knots of the landing posture before T); -1: the task's
   /// A stance foot farther than this from its contact point after the leg's inverse kinematics
   /// is out of reach (m).

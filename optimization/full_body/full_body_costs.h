@@ -6,8 +6,10 @@
 //       COM c against the SRB's p and the trunk orientation error δ_k = Log(R_ref,kᵀ R_k), the
 //       last twelve the joints against the final joint configuration),
 //   ε_τ |τ_k|²                                             (TorqueCost).
-// With knot steps that differ by phase (FullBodySettings::phase_dt) each term is weighted by
-// dt_k / dt, its interval's share of time, so that the sums stay the same integrals.
+// With knot steps that differ by phase (FullBodySettings::phase_dt) each running term is weighted
+// by dt_k / dt, dt the task's base step, so that the sums stay the integrals they are at dt (the
+// terminal term is not weighted). A phase_dt on every phase is therefore not the same problem as
+// that dt: its running costs weigh dt_k / dt as much against the terminal term.
 
 #include <memory>
 #include <vector>

@@ -711,7 +711,8 @@ JointPlan FullBodyTranscription::PlanFromSolution(const Eigen::VectorXd& x) cons
   }
   // Knot steps that differ by phase: every column on the grid of the smallest step, linearly
   // between the knots, as TrajectoryInterpolator reads a plan (so the controllers see the same
-  // references); the base quaternion is normalized.
+  // references); the base quaternion by normalized lerp on the knots' common hemisphere (each
+  // knot's has w >= 0 from its reference, so a flip through 180° changes its sign).
   const auto matrices = [](auto& p) {
     return std::array{
         &p.q, &p.v, &p.joint_torques, &p.foot_positions, &p.foot_velocities, &p.contact_forces};
@@ -730,7 +731,10 @@ JointPlan FullBodyTranscription::PlanFromSolution(const Eigen::VectorXd& x) cons
     for (std::size_t m = 0; m < to.size(); ++m) {
       to[m]->col(j) = (1.0 - u) * from[m]->col(k) + u * from[m]->col(k + 1);
     }
-    plan.q.col(j).segment<4>(3).normalize();
+    const Eigen::Vector4d q0 = knots.q.col(k).segment<4>(3);
+    Eigen::Vector4d q1 = knots.q.col(k + 1).segment<4>(3);
+    if (q0.dot(q1) < 0.0) q1 = -q1;
+    plan.q.col(j).segment<4>(3) = ((1.0 - u) * q0 + u * q1).normalized();
   }
   return plan;
 }

@@ -114,6 +114,8 @@ TEST(RunCommandErrorsTest, BadInputExitsTwoWithOneLine) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
 
+  EXPECT_EQ(RunCaper("run --help").code, 0);  // help is not an error
+
   r = RunCaper("simulate /nonexistent/caper_run");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "caper simulate: /nonexistent/caper_run: no such run folder\n");

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/center_of_mass.h"
 #include "models/multibody/jacobian.h"
@@ -140,11 +141,9 @@ TEST(FullBodyTranscriptionTest, PhaseKnotStepsSetEachPhasesKnotsAndThePlanGrid) 
     const int j = k <= 13 ? k : 13 + 2 * (k - 13);
     EXPECT_LT((plan.q.col(j) - knots.q.col(k)).norm(), 1e-12) << k;
     EXPECT_LT((plan.foot_positions.col(j) - knots.foot_positions.col(k)).norm(), 1e-12) << k;
-    if (k > 13) {  // a flight midpoint: the mean of its knots (joints; the base's quaternion
-                   // normalized)
+    if (k > 13) {  // a flight midpoint: the mean of its knots
       const Eigen::VectorXd mean = 0.5 * (knots.v.col(k - 1) + knots.v.col(k));
       EXPECT_LT((plan.v.col(j - 1) - mean).norm(), 1e-12) << k;
-      EXPECT_NEAR(plan.q.col(j - 1).segment<4>(3).norm(), 1.0, 1e-12);
     }
   }
 
@@ -155,6 +154,36 @@ TEST(FullBodyTranscriptionTest, PhaseKnotStepsSetEachPhasesKnotsAndThePlanGrid) 
   EXPECT_EQ(u.phase_knots(), (std::vector<int>{7, 8}));
   EXPECT_EQ(u.interval_dt(0), 0.02);
   EXPECT_EQ(u.PlanFromSolution(u.program().InitialValues()).dt, 0.02);
+}
+
+// A 720° roll over a flight at 20 ms (20 intervals) written at 10 ms: each midpoint's base
+// orientation lies halfway between its knots', also where the roll passes 180° and the knots'
+// quaternions (w >= 0) change sign.
+TEST(FullBodyTranscriptionTest, PhaseKnotStepsInterpolateTheBaseThroughAFlip) {
+  const multibody::Model model = A1Model();
+  JumpTask task = HopTask(2);
+  task.full_body.dt = 0.01;
+  task.full_body.phase_dt = {{"flight", 0.02}};
+  FullBodyTranscription t(
+      model, task, HopReference(model, 0.1, 0.4, Eigen::Vector3d(4 * std::numbers::pi, 0, 0)), {});
+  t.program().Build();
+  const Eigen::VectorXd x = t.program().InitialValues();
+  const JointPlan knots = t.KnotPlan(x);
+  const JointPlan plan = t.PlanFromSolution(x);
+  const auto rotation = [](const JointPlan& p, int j) {
+    return math::QuaternionToRotation(Eigen::Vector4d(p.q.col(j).segment<4>(3)));
+  };
+  ASSERT_EQ(t.phase_knots(), (std::vector<int>{10, 20}));
+  int crossings = 0;
+  for (int k = 10; k < t.num_intervals(); ++k) {  // the flight's intervals
+    const Eigen::Matrix3d r0 = rotation(knots, k), r1 = rotation(knots, k + 1);
+    const double step = math::Log(Eigen::Matrix3d(r0.transpose() * r1)).norm();
+    const Eigen::Matrix3d mid = rotation(plan, 10 + 2 * (k - 10) + 1);
+    EXPECT_NEAR(math::Log(Eigen::Matrix3d(r0.transpose() * mid)).norm(), 0.5 * step, 1e-9) << k;
+    EXPECT_NEAR(math::Log(Eigen::Matrix3d(mid.transpose() * r1)).norm(), 0.5 * step, 1e-9) << k;
+    crossings += knots.q.col(k).segment<4>(3).dot(knots.q.col(k + 1).segment<4>(3)) < 0.0;
+  }
+  EXPECT_GE(crossings, 1);  // the case the hemisphere flip is for
 }
 
 TEST(FullBodyTranscriptionTest, DerivativesOfEveryBlockMatchFiniteDifferences) {

@@ -257,6 +257,12 @@ TEST(JumpTaskLoaderTest, PhaseKnotStepsNameTheirPhases) {
        "the smallest, 0.004 s"},
   };
   for (const Case& c : cases) EXPECT_EQ(ErrorOf(WithLine(29, c.text)), c.message) << c.text;
+  JumpTask twice = t;
+  twice.full_body.phase_dt.push_back({"left", 0.01});
+  const auto problem = FindJumpTaskProblem(twice);
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(problem->key, "full_body.phase_dt.left");
+  EXPECT_EQ(problem->message, "given twice");
 }
 
 TEST(JumpTaskLoaderTest, MissingTopLevelKeyPointsAtTheDocument) {

@@ -59,20 +59,24 @@ TEST(IpoptSolverTest, Hs071ExactHessian) {
 // SolverOptions::single_threaded_blas: the loaded OpenBLAS (Debian's libopenblas0, the BLAS
 // alternative scripts/install-deps installs) runs one thread after a solve.
 TEST(IpoptSolverTest, SolveRunsOpenBlasOnOneThread) {
-  using GetThreads = int (*)();
-  void* symbol = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
-  if (symbol == nullptr) GTEST_SKIP() << "the loaded BLAS is not OpenBLAS";
-  const auto threads = reinterpret_cast<GetThreads>(symbol);
+  void* get = dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
+  void* set = dlsym(RTLD_DEFAULT, "openblas_set_num_threads");
+  if (get == nullptr || set == nullptr) GTEST_SKIP() << "the loaded BLAS is not OpenBLAS";
+  const auto threads = reinterpret_cast<int (*)()>(get);
+  const auto set_threads = reinterpret_cast<void (*)(int)>(set);
+  const int original = threads();
+  set_threads(2);  // whatever an earlier solve in this process or the environment left
+  ASSERT_EQ(threads(), 2) << "this OpenBLAS was built for one thread";
   Program program;
   BuildHs071(program);
   SolverOptions options = Quiet();
   options.single_threaded_blas = false;
-  const int before = threads();
   ExpectHs071(IpoptSolver().Solve(program, options));
-  EXPECT_EQ(threads(), before);  // left alone
+  EXPECT_EQ(threads(), 2);  // left alone
   options.single_threaded_blas = true;
   ExpectHs071(IpoptSolver().Solve(program, options));
   EXPECT_EQ(threads(), 1);
+  set_threads(original);
 }
 
 TEST(IpoptSolverTest, Hs071LimitedMemory) {
