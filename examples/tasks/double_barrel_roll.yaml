@@ -46,4 +46,6 @@ full_body:
   # double barrel roll's sideways impulse"), and the closed loop under-rotates by ~50° and lands
   # on its side; with the momentum-balance transcription at 5 ms knots it lands.
   dt: 0.005
+  # Faster and looser (RESULTS.md, session 6): dt: 0.01 with phase_dt: {right_legs: 0.005} and
+  # pre_landing_knots: 13 solves in 56 % of the time (213 knots) and lands 0.087 m off the target.
   momentum_transcription: true
