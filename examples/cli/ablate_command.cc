@@ -1,7 +1,5 @@
 #include "examples/cli/ablate_command.h"
 
-#include "examples/cli/run_command.h"
-
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -146,9 +144,6 @@ void AddAblateCommand(CLI::App& app) {
                        "' (timing, model, landing, integrator, solver, plant)");
       }
       if (!(a->knot_scale > 0.0)) throw BadInput("--knot-scale: must be positive");
-      if (a->dt != 0.0 && !(a->dt >= 0.002 && a->dt <= 0.05)) {
-        throw BadInput("--dt: must be in [0.002, 0.05]");
-      }
       if (!(a->max_solve_time > 0.0)) throw BadInput("--max-solve-time: must be positive");
       return Ablate(*a);
     });

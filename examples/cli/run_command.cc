@@ -7,6 +7,7 @@
 #include <string>
 
 #include "examples/cli/jump_run.h"
+#include "optimization/jump_task/jump_task_validator.h"
 #include "report/report.h"
 
 namespace caper::cli {
@@ -163,7 +164,7 @@ CLI::Validator KnotStepValidator() {
   return CLI::Validator(
       [](const std::string& text) -> std::string {
         double dt = -1.0;
-        if (!CLI::detail::lexical_cast(text, dt) || !(dt == 0.0 || (dt >= 0.002 && dt <= 0.05))) {
+        if (!CLI::detail::lexical_cast(text, dt) || !(dt == 0.0 || opt::IsFullBodyKnotStep(dt))) {
           return "Value " + text + " is neither 0 (the task's steps) nor in [0.002, 0.05] s";
         }
         return "";

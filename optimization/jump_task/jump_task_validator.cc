@@ -140,7 +140,7 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
   if (!(fb.min_normal_force >= 0.0)) {
     return JumpTaskProblem{"full_body.min_normal_force", "must be >= 0"};
   }
-  if (!(fb.dt >= 0.002 && fb.dt <= 0.05)) {
+  if (!IsFullBodyKnotStep(fb.dt)) {
     return JumpTaskProblem{"full_body.dt", "must be in [0.002, 0.05] s, got " + Num(fb.dt)};
   }
   std::set<std::string> stepped;
@@ -150,7 +150,7 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
                                    [&](const ContactPhase& p) { return p.name == phase; });
     if (!known) return JumpTaskProblem{key, "no schedule phase is named '" + phase + "'"};
     if (!stepped.insert(phase).second) return JumpTaskProblem{key, "given twice"};
-    if (!(step >= 0.002 && step <= 0.05)) {
+    if (!IsFullBodyKnotStep(step)) {
       return JumpTaskProblem{key, "must be in [0.002, 0.05] s, got " + Num(step)};
     }
   }

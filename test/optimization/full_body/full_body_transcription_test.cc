@@ -43,6 +43,24 @@ Eigen::VectorXd PerturbedGuess(FullBodyTranscription& t, double scale) {
   return x;
 }
 
+// The initial guess x and the program's constraint values g there.
+struct GuessValues {
+  Eigen::VectorXd x, g;
+};
+GuessValues ConstraintsAtGuess(FullBodyTranscription& t) {
+  Program& program = t.program();
+  program.Build();
+  GuessValues v{program.InitialValues(), Eigen::VectorXd(program.num_constraints())};
+  program.EvaluateConstraints(v.x, v.g);
+  return v;
+}
+
+// |g|_∞ over the first `rows` rows of constraint set `name`.
+double WorstRows(const Program& program, const Eigen::VectorXd& g, const std::string& name,
+                 int rows) {
+  return g.segment(program.ConstraintOffset(name), rows).lpNorm<Eigen::Infinity>();
+}
+
 TEST(FullBodyTranscriptionTest, KnotsPerPhaseAreRoundedPhaseTimes) {
   const multibody::Model model = A1Model();
   FullBodyOptions options = ReducedOptions();
@@ -99,34 +117,22 @@ TEST(FullBodyTranscriptionTest, PhaseKnotStepsSetEachPhasesKnotsAndThePlanGrid) 
   EXPECT_EQ(t.interval_dt(13), 0.02);
 
   Program& program = t.program();
-  program.Build();
-  const Eigen::VectorXd x0 = program.InitialValues();
-  Eigen::VectorXd g(program.num_constraints());
-  program.EvaluateConstraints(x0, g);
+  const GuessValues guess = ConstraintsAtGuess(t);
   // The guess steps from knot to knot with the interval's dt, as the integration rows do.
-  const int integration = program.ConstraintOffset("fb_integration");
-  EXPECT_LT(g.segment(integration, 18 * t.num_intervals()).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LT(WorstRows(program, guess.g, "fb_integration", 18 * t.num_intervals()), 1e-9);
   // The dynamics rows are (4) at each interval's step, as MaxDynamicsResidual recomputes it.
-  const int dynamics = program.ConstraintOffset("fb_dynamics");
-  const double worst = g.segment(dynamics, 18 * t.num_intervals()).lpNorm<Eigen::Infinity>();
+  const double worst = WorstRows(program, guess.g, "fb_dynamics", 18 * t.num_intervals());
   EXPECT_GT(worst, 1.0);  // the guess is not dynamically consistent
-  EXPECT_NEAR(t.MaxDynamicsResidual(x0), worst, 1e-9 * worst);
+  EXPECT_NEAR(t.MaxDynamicsResidual(guess.x), worst, 1e-9 * worst);
   // So are the momentum-balance base rows.
   task.full_body.momentum_transcription = true;
   FullBodyTranscription m(model, task, reference, {});
-  Program& balance = m.program();
-  balance.Build();
-  const Eigen::VectorXd xm = balance.InitialValues();
-  Eigen::VectorXd gm(balance.num_constraints());
-  balance.EvaluateConstraints(xm, gm);
+  const GuessValues balance = ConstraintsAtGuess(m);
   const double worst_joint =
-      gm.segment(balance.ConstraintOffset("fb_dynamics"), 12 * m.num_intervals())
-          .lpNorm<Eigen::Infinity>();
-  const double worst_base =
-      gm.segment(balance.ConstraintOffset("fb_momentum"), 6 * m.num_intervals())
-          .lpNorm<Eigen::Infinity>();
+      WorstRows(m.program(), balance.g, "fb_dynamics", 12 * m.num_intervals());
+  const double worst_base = WorstRows(m.program(), balance.g, "fb_momentum", 6 * m.num_intervals());
   EXPECT_GT(worst_base, 1.0);
-  EXPECT_NEAR(m.MaxDynamicsResidual(xm), std::max(worst_joint, worst_base),
+  EXPECT_NEAR(m.MaxDynamicsResidual(balance.x), std::max(worst_joint, worst_base),
               1e-9 * std::max(worst_joint, worst_base));
   task.full_body.momentum_transcription = false;
 
@@ -479,12 +485,9 @@ TEST(FullBodyTranscriptionTest, DoubleFlipReferenceIsIntegratedExactly) {
   FullBodyTranscription t(
       model, HopTask(2), HopReference(model, 0.1, 0.4, Eigen::Vector3d(4 * std::numbers::pi, 0, 0)),
       ReducedOptions());
-  Program& program = t.program();
-  program.Build();
-  const Eigen::VectorXd x = program.InitialValues();
-  Eigen::VectorXd g(program.num_constraints());
-  program.EvaluateConstraints(x, g);
-  const int offset = program.ConstraintOffset("fb_integration");
+  const GuessValues guess = ConstraintsAtGuess(t);
+  const Eigen::VectorXd& g = guess.g;
+  const int offset = t.program().ConstraintOffset("fb_integration");
   double worst_rotation = 0.0;
   for (int k = 0; k < t.num_intervals(); ++k) {
     worst_rotation =
