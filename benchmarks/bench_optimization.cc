@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "optimization/nlp/infinity.h"
 #include "optimization/nlp/ipopt_solver.h"
 #include "optimization/nlp/knot_constraint_set.h"
 #include "optimization/nlp/knot_cost_term.h"
@@ -16,8 +17,6 @@
 
 namespace caper::opt {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Eigen::Matrix3d Hat(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
@@ -36,7 +35,8 @@ DenseQp LandingQp() {
     a.block<3, 3>(0, 3 * i).setIdentity();
     a.block<3, 3>(3, 3 * i) = Hat(feet[i]);
   }
-  Eigen::Matrix<double, 6, 1> wrench;  // decelerate a body landing forward: friction and force limits bind
+  Eigen::Matrix<double, 6, 1>
+      wrench;  // decelerate a body landing forward: friction and force limits bind
   wrench << 200.0, -80.0, mass * (9.81 + 15.0), 0.8, -1.2, 0.3;
   Eigen::Matrix<double, 6, 1> weights;
   weights << 1, 1, 10, 20, 20, 10;

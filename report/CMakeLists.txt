@@ -55,5 +55,6 @@ add_library(caper_report ${report_sources} ${assets_cc})
 target_include_directories(caper_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(caper_report PUBLIC caper_models PRIVATE nlohmann_json::nlohmann_json)
 caper_set_warnings(caper_report)
+caper_compile_in_batches(caper_report)
 # Where the test finds node_modules and browser_check.mjs.
 set(CAPER_REPORT_WEB_DIR ${web_bin} CACHE INTERNAL "build-tree folder of the report's npm packages")

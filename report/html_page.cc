@@ -3,22 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "framework/math/format_fixed.h"
 #include "report/report_assets.h"
 
 namespace caper::report {
 namespace {
 
-using nlohmann::json;
+using math::FormatFixed;
 
-std::string Fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, v);
-  return text;
-}
+using nlohmann::json;
 
 // Keeps the JSON small: positions to 0.01 mm, angles to 1e-4 rad, forces to 0.1 mN.
 double Round(double v, double quantum = 1e-4) {
@@ -33,7 +29,7 @@ const json* Find(const json& j, const char* key) {
 
 std::string Value(const json* j, int digits = 3) {
   if (!j || j->is_null()) return "—";
-  if (j->is_number_float()) return Fixed(j->get<double>(), digits);
+  if (j->is_number_float()) return FormatFixed(j->get<double>(), digits);
   if (j->is_string()) return j->get<std::string>();
   if (j->is_boolean()) return j->get<bool>() ? "yes" : "no";
   return j->dump();
@@ -54,7 +50,8 @@ void LimitRow(std::ostringstream& html, const std::string& label, const json* va
     return;
   }
   const double v = value->get<double>();
-  Row(html, label, Fixed(v, 2) + " " + unit + " (limit " + Fixed(limit, 2) + ")" + where,
+  Row(html, label,
+      FormatFixed(v, 2) + " " + unit + " (limit " + FormatFixed(limit, 2) + ")" + where,
       v > limit + 1e-9 ? "violation" : "");
 }
 
@@ -62,7 +59,7 @@ std::string Vector3(const json* j) {
   if (!j || !j->is_array()) return "—";
   std::string out = "(";
   for (std::size_t i = 0; i < j->size(); ++i) {
-    out += (i ? ", " : "") + ((*j)[i].is_number() ? Fixed((*j)[i].get<double>(), 3) : "?");
+    out += (i ? ", " : "") + ((*j)[i].is_number() ? FormatFixed((*j)[i].get<double>(), 3) : "?");
   }
   return out + ")";
 }
@@ -104,7 +101,8 @@ std::string SummaryHtml(const RunData& run, const RunPeaks& peaks, const RunVerd
     }
     Row(html, "platforms", list.empty() ? "none (flat ground)" : list);
   }
-  Row(html, "limits", Fixed(run.torque_limit, 1) + " N·m, " + Fixed(run.speed_limit, 1) + " rad/s");
+  Row(html, "limits",
+      FormatFixed(run.torque_limit, 1) + " N·m, " + FormatFixed(run.speed_limit, 1) + " rad/s");
   html << "</table>\n";
 
   html << "<table id=\"summary-plan\"><caption>Plan</caption>\n";
@@ -118,9 +116,9 @@ std::string SummaryHtml(const RunData& run, const RunPeaks& peaks, const RunVerd
       for (const json& t : *timings) {
         if (!t.is_number()) continue;
         total += t.get<double>();
-        list += (list.empty() ? "" : ", ") + Fixed(t.get<double>(), 3);
+        list += (list.empty() ? "" : ", ") + FormatFixed(t.get<double>(), 3);
       }
-      Row(html, "phase timings (s)", list + " (total " + Fixed(total, 3) + ")");
+      Row(html, "phase timings (s)", list + " (total " + FormatFixed(total, 3) + ")");
     }
     Row(html, "SRB solve time (s)", Value(Find(*srb, "solve_time_s")));
   } else {
@@ -160,17 +158,17 @@ std::string SummaryHtml(const RunData& run, const RunPeaks& peaks, const RunVerd
   if (peaks.has_torque) {
     const json v = peaks.torque;
     LimitRow(html, "applied peak torque", &v, run.torque_limit, "N·m",
-             ", " + peaks.torque_joint + " at " + Fixed(peaks.torque_time, 3) + " s");
+             ", " + peaks.torque_joint + " at " + FormatFixed(peaks.torque_time, 3) + " s");
   }
   if (peaks.has_speed) {
     const json v = peaks.speed;
     LimitRow(html, "peak joint speed", &v, run.speed_limit, "rad/s",
-             ", " + peaks.speed_joint + " at " + Fixed(peaks.speed_time, 3) + " s");
+             ", " + peaks.speed_joint + " at " + FormatFixed(peaks.speed_time, 3) + " s");
   }
   if (peaks.has_tracking) {
     Row(html, "max joint tracking error while jumping",
-        Fixed(peaks.tracking, 3) + " rad (" + peaks.tracking_joint + " at " +
-            Fixed(peaks.tracking_time, 3) + " s)");
+        FormatFixed(peaks.tracking, 3) + " rad (" + peaks.tracking_joint + " at " +
+            FormatFixed(peaks.tracking_time, 3) + " s)");
   }
   html << "</table>\n</section>\n";
   return html.str();

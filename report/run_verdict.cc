@@ -1,15 +1,11 @@
 #include "report/run_verdict.h"
 
-#include <cstdio>
+#include "framework/math/format_fixed.h"
 
 namespace caper::report {
 namespace {
 
-std::string Fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, v);
-  return text;
-}
+using math::FormatFixed;
 
 const nlohmann::json* Section(const RunData& run, const char* key) {
   const auto it = run.summary.find(key);
@@ -41,8 +37,8 @@ void CheckLimit(const nlohmann::json* section, const char* key, double limit,
   if (it == section->end() || !it->is_number()) return;
   const double value = it->get<double>();
   if (value > limit) {
-    verdict.warnings.push_back(what + " " + Fixed(value, 2) + " " + unit + " exceeds the limit " +
-                               Fixed(limit, 2) + " " + unit);
+    verdict.warnings.push_back(what + " " + FormatFixed(value, 2) + " " + unit +
+                               " exceeds the limit " + FormatFixed(limit, 2) + " " + unit);
   }
 }
 
@@ -79,14 +75,16 @@ RunVerdict JudgeRun(const RunData& run, const RunPeaks& peaks) {
   CheckLimit(Section(run, "full_body"), "max_joint_speed_rad_s", run.speed_limit,
              "Planned peak joint speed", "rad/s", verdict);
   if (peaks.has_torque && peaks.torque > run.torque_limit + 1e-9) {
-    verdict.warnings.push_back("Applied torque " + Fixed(peaks.torque, 2) + " N·m (" +
-                               peaks.torque_joint + ", t = " + Fixed(peaks.torque_time, 3) +
-                               " s) exceeds the limit " + Fixed(run.torque_limit, 2) + " N·m");
+    verdict.warnings.push_back("Applied torque " + FormatFixed(peaks.torque, 2) + " N·m (" +
+                               peaks.torque_joint + ", t = " + FormatFixed(peaks.torque_time, 3) +
+                               " s) exceeds the limit " + FormatFixed(run.torque_limit, 2) +
+                               " N·m");
   }
   if (peaks.has_speed && peaks.speed > run.speed_limit + 1e-9) {
-    verdict.warnings.push_back("Joint speed " + Fixed(peaks.speed, 2) + " rad/s (" +
-                               peaks.speed_joint + ", t = " + Fixed(peaks.speed_time, 3) +
-                               " s) exceeds the limit " + Fixed(run.speed_limit, 2) + " rad/s");
+    verdict.warnings.push_back("Joint speed " + FormatFixed(peaks.speed, 2) + " rad/s (" +
+                               peaks.speed_joint + ", t = " + FormatFixed(peaks.speed_time, 3) +
+                               " s) exceeds the limit " + FormatFixed(run.speed_limit, 2) +
+                               " rad/s");
   }
   if (!verdict.problems.empty()) {
     verdict.level = "failed";
@@ -96,7 +94,7 @@ RunVerdict JudgeRun(const RunData& run, const RunPeaks& peaks) {
     std::string landed;
     if (simulation && simulation->contains("final_position_error_m") &&
         (*simulation)["final_position_error_m"].is_number()) {
-      landed = ": landed " + Fixed((*simulation)["final_position_error_m"].get<double>(), 3) +
+      landed = ": landed " + FormatFixed((*simulation)["final_position_error_m"].get<double>(), 3) +
                " m from the target";
     }
     verdict.headline = "Jump succeeded" + landed;

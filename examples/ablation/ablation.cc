@@ -1,10 +1,10 @@
 #include "examples/ablation/ablation.h"
+#include "framework/math/format_fixed.h"
 #include "systems/pipeline/jump_outcome_json.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -31,18 +31,14 @@
 namespace caper::ablation {
 namespace {
 
+using math::FormatFixed;
+
 using nlohmann::ordered_json;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-std::string Fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
-
 std::string Durations(const std::vector<double>& durations) {
   std::string s;
-  for (const double d : durations) s += (s.empty() ? "" : " / ") + Fixed(d * 1e3, 0);
+  for (const double d : durations) s += (s.empty() ? "" : " / ") + FormatFixed(d * 1e3, 0);
   return s + " ms";
 }
 
@@ -129,10 +125,10 @@ std::vector<TimingVariant> PaperTimingVariants(const opt::JumpTask& task,
   std::vector<double> long_flight = optimal, short_flight = optimal;
   long_flight[flight] = 0.55;
   short_flight[flight] = std::min(0.1, 0.4 * optimal[flight]);
-  return {
-      {"optimal", {}},
-      {"manual, 550 ms flight (paper)", long_flight},
-      {"manual, " + Fixed(short_flight[flight] * 1e3, 0) + " ms flight (too short)", short_flight}};
+  return {{"optimal", {}},
+          {"manual, 550 ms flight (paper)", long_flight},
+          {"manual, " + FormatFixed(short_flight[flight] * 1e3, 0) + " ms flight (too short)",
+           short_flight}};
 }
 
 std::vector<TimingRow> TimingAblation(const opt::JumpTask& task,
@@ -208,11 +204,11 @@ AblationTable TimingTable(const opt::JumpTask& task, const std::vector<TimingRow
                               "closed loop: rear τ at limit (ms)", "closed loop", "COM error (m)"});
   for (const TimingRow& r : rows) {
     t.rows.push_back({r.label, Durations(r.durations), ShortStatus(r.srb_status),
-                      r.full_body_status, Fixed(r.full_body_solve_s, 1), Fixed(r.rear.peak_nm, 1),
-                      Fixed(r.rear.saturated_s * 1e3, 0),
-                      r.simulated ? Fixed(r.rear_applied.saturated_s * 1e3, 0) : "-",
+                      r.full_body_status, FormatFixed(r.full_body_solve_s, 1),
+                      FormatFixed(r.rear.peak_nm, 1), FormatFixed(r.rear.saturated_s * 1e3, 0),
+                      r.simulated ? FormatFixed(r.rear_applied.saturated_s * 1e3, 0) : "-",
                       r.simulated ? Verdict(r.outcome) : "not run (no plan)",
-                      r.simulated ? Fixed(r.outcome.final_position_error_m, 3) : "-"});
+                      r.simulated ? FormatFixed(r.outcome.final_position_error_m, 3) : "-"});
     ordered_json j;
     j["label"] = r.label;
     j["durations_s"] = r.durations;
@@ -291,8 +287,8 @@ std::vector<LandingRow> LandingAblation(const opt::JumpTask& task, const opt::Sr
         JointStateLayout::FloatingBase(joint_plan.num_joints()), joint_plan.num_feet(), kp, kd);
     LandingRow row = LandingMetrics(
         SimulateJump(task, srb, joint_plan, options.simulation, std::move(blocks)), options);
-    row.controller =
-        "joint PD on the final posture (kp " + Fixed(kp, 0) + ", kd " + Fixed(kd, 1) + ")";
+    row.controller = "joint PD on the final posture (kp " + FormatFixed(kp, 0) + ", kd " +
+                     FormatFixed(kd, 1) + ")";
     rows.push_back(row);
   }
   return rows;
@@ -304,11 +300,11 @@ AblationTable LandingTable(const opt::JumpTask& task, const std::vector<LandingR
                {"landing controller", "touchdown (s)", "peak Σf_z (N)", "peak foot f_z (N)",
                 "max tilt (deg)", "settle (s)", "result", "COM error (m)"});
   for (const LandingRow& r : rows) {
-    t.rows.push_back({r.controller, Fixed(r.outcome.touchdown_time_s, 3),
-                      Fixed(r.peak_normal_force_n, 0), Fixed(r.peak_foot_force_n, 0),
-                      Fixed(r.max_tilt_deg, 1),
-                      r.settle_time_s < 0.0 ? "not within 1 s" : Fixed(r.settle_time_s, 3),
-                      Verdict(r.outcome), Fixed(r.outcome.final_position_error_m, 3)});
+    t.rows.push_back({r.controller, FormatFixed(r.outcome.touchdown_time_s, 3),
+                      FormatFixed(r.peak_normal_force_n, 0), FormatFixed(r.peak_foot_force_n, 0),
+                      FormatFixed(r.max_tilt_deg, 1),
+                      r.settle_time_s < 0.0 ? "not within 1 s" : FormatFixed(r.settle_time_s, 3),
+                      Verdict(r.outcome), FormatFixed(r.outcome.final_position_error_m, 3)});
     ordered_json j;
     j["controller"] = r.controller;
     j["peak_normal_force_n"] = r.peak_normal_force_n;
@@ -350,9 +346,10 @@ AblationTable IntegratorTable(const opt::JumpTask& task, const std::vector<Integ
                               "yaw error (deg)", "tilt (deg)", "real-time factor"});
   for (const IntegratorRow& r : rows) {
     const JumpOutcome& o = r.outcome;
-    t.rows.push_back({r.integrator, Verdict(o), Fixed(o.touchdown_time_s, 3),
-                      Fixed(o.final_position_error_m, 4), Fixed(o.final_yaw_error_deg, 2),
-                      Fixed(o.final_tilt_deg, 2), Fixed(o.realtime_factor, 2)});
+    t.rows.push_back({r.integrator, Verdict(o), FormatFixed(o.touchdown_time_s, 3),
+                      FormatFixed(o.final_position_error_m, 4),
+                      FormatFixed(o.final_yaw_error_deg, 2), FormatFixed(o.final_tilt_deg, 2),
+                      FormatFixed(o.realtime_factor, 2)});
     ordered_json j;
     j["integrator"] = r.integrator;
     j["closed_loop"] = JumpOutcomeToJson(o);
@@ -395,8 +392,9 @@ AblationTable SolverTable(const opt::JumpTask& task, double knot_scale,
   for (const SolverRow& r : rows) {
     const opt::SrbSolveReport& s = r.report;
     t.rows.push_back({r.backend, s.success ? "ok" : s.backend_status, std::to_string(s.iterations),
-                      Fixed(s.solve_time_s, 2), Fixed(s.objective, 4),
-                      Fixed(s.max_constraint_violation * 1e6, 3) + "e-6", Durations(r.durations)});
+                      FormatFixed(s.solve_time_s, 2), FormatFixed(s.objective, 4),
+                      FormatFixed(s.max_constraint_violation * 1e6, 3) + "e-6",
+                      Durations(r.durations)});
     ordered_json j;
     j["backend"] = r.backend;
     j["success"] = s.success;
@@ -410,7 +408,7 @@ AblationTable SolverTable(const opt::JumpTask& task, double knot_scale,
     j["durations_s"] = r.durations;
     t.json["rows"].push_back(j);
   }
-  t.notes = "SRB timing problem (2) at knot scale " + Fixed(knot_scale, 2) + " (" +
+  t.notes = "SRB timing problem (2) at knot scale " + FormatFixed(knot_scale, 2) + " (" +
             (rows.empty() ? std::string("?")
                           : std::to_string(rows[0].report.num_variables) + " variables, " +
                                 std::to_string(rows[0].report.num_constraints) + " constraints") +
@@ -434,7 +432,7 @@ std::unique_ptr<MultibodyPlant> MakeHeavierA1Plant(const opt::JumpTask& task, do
   const double added = (mass_factor - 1.0) * model.TotalMass();
   const double scale = (trunk.mass() + added) / trunk.mass();
   if (!(scale > 0.0)) {
-    throw std::invalid_argument("MakeHeavierA1Plant: mass factor " + Fixed(mass_factor, 3) +
+    throw std::invalid_argument("MakeHeavierA1Plant: mass factor " + FormatFixed(mass_factor, 3) +
                                 " would leave the trunk without mass");
   }
   // Mass, first moment and rotational inertia scale together: the same COM, a denser trunk.
@@ -456,13 +454,15 @@ std::vector<PlantRow> PlantAblation(const opt::JumpTask& task, const opt::SrbPla
         SimulateJump(task, srb, joint_plan, options.simulation, std::move(blocks)).outcome};
   };
   std::vector<PlantRow> rows;
-  rows.push_back(run("nominal (friction " + Fixed(nominal.contact.friction_coefficient, 2) + ")",
-                     MakeA1Plant(opt::TaskTerrain(task), nominal)));
+  rows.push_back(
+      run("nominal (friction " + FormatFixed(nominal.contact.friction_coefficient, 2) + ")",
+          MakeA1Plant(opt::TaskTerrain(task), nominal)));
   rows.push_back(run("mass +10 % (in the trunk)", MakeHeavierA1Plant(task, 1.1, nominal)));
   for (const double mu : {0.4, 1.0}) {
     MultibodyPlantConfig config = nominal;
     config.contact.friction_coefficient = mu;
-    rows.push_back(run("friction " + Fixed(mu, 1), MakeA1Plant(opt::TaskTerrain(task), config)));
+    rows.push_back(
+        run("friction " + FormatFixed(mu, 1), MakeA1Plant(opt::TaskTerrain(task), config)));
   }
   return rows;
 }
@@ -474,9 +474,10 @@ AblationTable PlantTable(const opt::JumpTask& task, const std::vector<PlantRow>&
                 "max tilt after landing (deg)", "peak applied τ (N·m)"});
   for (const PlantRow& r : rows) {
     const JumpOutcome& o = r.outcome;
-    t.rows.push_back({r.plant, Verdict(o), Fixed(o.touchdown_time_s, 3),
-                      Fixed(o.final_position_error_m, 3), Fixed(o.final_yaw_error_deg, 1),
-                      Fixed(o.max_tilt_after_landing_deg, 1), Fixed(o.max_torque_nm, 1)});
+    t.rows.push_back(
+        {r.plant, Verdict(o), FormatFixed(o.touchdown_time_s, 3),
+         FormatFixed(o.final_position_error_m, 3), FormatFixed(o.final_yaw_error_deg, 1),
+         FormatFixed(o.max_tilt_after_landing_deg, 1), FormatFixed(o.max_torque_nm, 1)});
     ordered_json j;
     j["plant"] = r.plant;
     j["closed_loop"] = JumpOutcomeToJson(o);
@@ -579,16 +580,17 @@ AblationTable ModelTable(const opt::JumpTask& task, const std::vector<ModelRow>&
     const JumpOutcome& o = r.outcome;
     const std::string none = "-";
     const bool touched = r.simulated && o.touchdown_time_s >= 0.0;  // else no yaw at touchdown
-    const std::string lift_off =
-        std::to_string(r.early_lift_off_knots) + ", " + Fixed(r.max_lift_off_deficit_m * 1e3, 0);
+    const std::string lift_off = std::to_string(r.early_lift_off_knots) + ", " +
+                                 FormatFixed(r.max_lift_off_deficit_m * 1e3, 0);
     t.rows.push_back({r.planner, r.planned ? "ok" : ShortStatus(r.status),
-                      Fixed(r.target_yaw_deg, 1), r.planned ? Fixed(r.plan_final_yaw_deg, 1) : none,
-                      touched ? Fixed(r.touchdown_yaw_deg, 1) : none,
-                      touched ? Fixed(r.touchdown_yaw_error_deg, 1) : none,
-                      r.simulated ? Fixed(r.closed_loop_final_yaw_deg, 1) : none,
-                      r.simulated ? Fixed(o.final_yaw_error_deg, 1) : none,
-                      r.simulated ? Fixed(o.final_position_error_m, 3) : none,
-                      r.planned ? Fixed(r.torque.peak_nm, 1) : none,
+                      FormatFixed(r.target_yaw_deg, 1),
+                      r.planned ? FormatFixed(r.plan_final_yaw_deg, 1) : none,
+                      touched ? FormatFixed(r.touchdown_yaw_deg, 1) : none,
+                      touched ? FormatFixed(r.touchdown_yaw_error_deg, 1) : none,
+                      r.simulated ? FormatFixed(r.closed_loop_final_yaw_deg, 1) : none,
+                      r.simulated ? FormatFixed(o.final_yaw_error_deg, 1) : none,
+                      r.simulated ? FormatFixed(o.final_position_error_m, 3) : none,
+                      r.planned ? FormatFixed(r.torque.peak_nm, 1) : none,
                       r.planned && r.kinematics_baseline ? lift_off : none,
                       r.simulated ? Verdict(o) : "not run (no plan)"});
     ordered_json j;

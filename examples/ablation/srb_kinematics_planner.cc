@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
+#include "framework/math/format_fixed.h"
 #include "framework/math/smoothstep.h"
 #include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
@@ -17,11 +17,7 @@
 namespace caper::ablation {
 namespace {
 
-std::string Fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
+using math::FormatFixed;
 
 // The names of the joint vector's entries (joint k of the model owns entry idx_v[k] − nv_base).
 std::vector<std::string> JointVectorNames(const multibody::Model& model, int base_nv,
@@ -214,7 +210,7 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
         if (reach[f].error > report_out.max_lift_off_deficit_m) {
           report_out.max_lift_off_deficit_m = reach[f].error;
           report_out.worst = "foot " + srb.feet[f] + " at knot " + std::to_string(k) +
-                             " (t = " + Fixed(knot_time[k], 3) + " s)";
+                             " (t = " + FormatFixed(knot_time[k], 3) + " s)";
         }
         continue;
       }
@@ -224,13 +220,13 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
         if (q[iq] <= model.lower_position_limit[iq] + 1e-9 ||
             q[iq] >= model.upper_position_limit[iq] - 1e-9) {
           at_limit += (at_limit.empty() ? "" : ", ") + joint_names[entry] + " at its limit " +
-                      Fixed(q[iq], 3) + " rad";
+                      FormatFixed(q[iq], 3) + " rad";
         }
       }
       throw std::runtime_error(
-          who + "knot " + std::to_string(k) + " (t = " + Fixed(knot_time[k], 3) +
-          " s): stance foot " + srb.feet[f] + " is out of reach, " + Fixed(reach[f].error, 3) +
-          " m from its contact point (" +
+          who + "knot " + std::to_string(k) + " (t = " + FormatFixed(knot_time[k], 3) +
+          " s): stance foot " + srb.feet[f] + " is out of reach, " +
+          FormatFixed(reach[f].error, 3) + " m from its contact point (" +
           (at_limit.empty() ? std::string("no joint at a limit") : at_limit) + ")");
     }
     q.head<3>() = base;
@@ -260,9 +256,9 @@ opt::JointPlan PlanSrbKinematics(const multibody::Model& model, const opt::JumpT
       const double speed = std::abs(plan.v(iv, k));
       if (speed > model.velocity_limit[iv] + 1e-9) {
         throw std::runtime_error(
-            who + "knot " + std::to_string(k) + " (t = " + Fixed(knot_time[k], 3) + " s): joint " +
-            joint_names[j] + " moves at " + Fixed(speed, 1) + " rad/s, beyond its limit " +
-            Fixed(model.velocity_limit[iv], 1) + " rad/s");
+            who + "knot " + std::to_string(k) + " (t = " + FormatFixed(knot_time[k], 3) +
+            " s): joint " + joint_names[j] + " moves at " + FormatFixed(speed, 1) +
+            " rad/s, beyond its limit " + FormatFixed(model.velocity_limit[iv], 1) + " rad/s");
       }
     }
   }

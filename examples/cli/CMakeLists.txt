@@ -13,3 +13,5 @@ caper_add_library(caper_ablation DIRS ../ablation DEPS caper_systems caper_optim
                   nlohmann_json::nlohmann_json)
 target_sources(caper PRIVATE ablate_command.cc)
 target_link_libraries(caper PRIVATE caper_ablation)
+# Every command includes CLI11 (header-only, ~14 s a file to compile): one batch parses it once.
+caper_compile_in_batches(caper)

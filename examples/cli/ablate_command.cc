@@ -32,7 +32,7 @@ std::string DefaultTask(const std::string& kind) {
   return "lateral_jump";
 }
 
-JumpRunOptions PlanOptions(const AblateArguments& a) {
+JumpRunOptions ToJumpRunOptions(const AblateArguments& a) {
   JumpRunOptions o;
   o.out_dir = a.out + "/plan";
   o.dt = a.dt;
@@ -76,7 +76,7 @@ int Ablate(const AblateArguments& a) {
         task, ablation::TimingAblation(task, ablation::PaperTimingVariants(task, srb.durations),
                                        options));
   } else {
-    const JumpRunOptions plan_options = PlanOptions(args);
+    const JumpRunOptions plan_options = ToJumpRunOptions(args);
     MakeRunDirectory(plan_options.out_dir);
     const JumpPlans plans = PlanJump(task, plan_options);
     if (!plans.ok()) {

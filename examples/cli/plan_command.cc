@@ -2,13 +2,13 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "examples/cli/jump_run.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
 
@@ -22,11 +22,6 @@ struct PlanOptions {
   double knot_scale = 1.0;
 };
 
-// Thrown for bad input, caught by the command's callback: exit code 2.
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 // "ok" for a plan that may be used, else why not: the solver's status ("infeasible", ...), or
 // for a converged solve the check that failed.
 std::string StatusWord(const opt::SrbSolveReport& r) {
@@ -38,12 +33,7 @@ std::string StatusWord(const opt::SrbSolveReport& r) {
 }
 
 int Run(const PlanOptions& options) {
-  opt::JumpTask task;
-  try {
-    task = opt::LoadTask(options.task);
-  } catch (const std::exception& e) {
-    throw BadInput(e.what());
-  }
+  const opt::JumpTask task = LoadTaskOrThrow(options.task);
   opt::SrbTimingOptions srb;
   srb.knot_scale = options.knot_scale;
   if (options.limited_memory) srb.hessian = opt::HessianMode::kLimitedMemory;
@@ -106,18 +96,7 @@ void AddPlanCommand(CLI::App& app) {
   command->add_option("--knot-scale", options->knot_scale, "Scale every phase's knot count")
       ->check(CLI::PositiveNumber);
   command->callback([options]() {
-    int code = 0;
-    try {
-      code = Run(*options);
-    } catch (const BadInput& e) {
-      std::string message = e.what();
-      std::replace(message.begin(), message.end(), '\n', ' ');
-      std::cerr << "caper plan: " << message << "\n";
-      throw CLI::RuntimeError(2);
-    } catch (const std::exception& e) {
-      std::cerr << "caper plan: " << e.what() << "\n";
-      throw CLI::RuntimeError(1);
-    }
+    const int code = RunGuarded("plan", [&] { return Run(*options); });
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

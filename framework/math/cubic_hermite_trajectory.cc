@@ -8,25 +8,25 @@
 
 namespace caper::math {
 namespace {
-constexpr const char* kName = "CubicHermiteTrajectory";
+constexpr const char* kCubicHermiteName = "CubicHermiteTrajectory";
 }  // namespace
 
 CubicHermiteTrajectory::CubicHermiteTrajectory(std::vector<double> breaks, Eigen::MatrixXd values,
                                                Eigen::MatrixXd derivatives)
-    : breaks_(std::move(breaks), kName),
+    : breaks_(std::move(breaks), kCubicHermiteName),
       values_(std::move(values)),
       derivatives_(std::move(derivatives)) {
-  internal::CheckKnotMatrix(kName, "values", values_, breaks_.size());
-  internal::CheckKnotMatrix(kName, "derivatives", derivatives_, breaks_.size());
+  internal::CheckKnotMatrix(kCubicHermiteName, "values", values_, breaks_.size());
+  internal::CheckKnotMatrix(kCubicHermiteName, "derivatives", derivatives_, breaks_.size());
   if (derivatives_.rows() != values_.rows()) {
-    throw std::invalid_argument(std::string(kName) + ": derivatives has " +
+    throw std::invalid_argument(std::string(kCubicHermiteName) + ": derivatives has " +
                                 std::to_string(derivatives_.rows()) + " rows but values has " +
                                 std::to_string(values_.rows()));
   }
 }
 
 void CubicHermiteTrajectory::Evaluate(double t, int order, Eigen::Ref<Eigen::VectorXd> out) const {
-  internal::CheckOutputSize(kName, out.size(), rows());
+  internal::CheckOutputSize(kCubicHermiteName, out.size(), rows());
   const bool outside = t < start_time() || t > end_time();
   if (order > 0 && outside) {
     out.setZero();

@@ -6,13 +6,13 @@
 
 namespace caper::math {
 namespace {
-constexpr const char* kName = "PiecewiseLinearTrajectory";
+constexpr const char* kPiecewiseLinearName = "PiecewiseLinearTrajectory";
 }  // namespace
 
 PiecewiseLinearTrajectory::PiecewiseLinearTrajectory(std::vector<double> breaks,
                                                      Eigen::MatrixXd values)
-    : breaks_(std::move(breaks), kName), values_(std::move(values)) {
-  internal::CheckKnotMatrix(kName, "values", values_, breaks_.size());
+    : breaks_(std::move(breaks), kPiecewiseLinearName), values_(std::move(values)) {
+  internal::CheckKnotMatrix(kPiecewiseLinearName, "values", values_, breaks_.size());
 }
 
 Eigen::VectorXd PiecewiseLinearTrajectory::value(double t) const {
@@ -22,7 +22,7 @@ Eigen::VectorXd PiecewiseLinearTrajectory::value(double t) const {
 }
 
 void PiecewiseLinearTrajectory::value(double t, Eigen::Ref<Eigen::VectorXd> out) const {
-  internal::CheckOutputSize(kName, out.size(), rows());
+  internal::CheckOutputSize(kPiecewiseLinearName, out.size(), rows());
   const double clamped = breaks_.Clamp(t);
   const int i = breaks_.SegmentIndex(clamped);
   const double s = (clamped - breaks_.time(i)) / breaks_.duration(i);
@@ -36,7 +36,7 @@ Eigen::VectorXd PiecewiseLinearTrajectory::derivative(double t) const {
 }
 
 void PiecewiseLinearTrajectory::derivative(double t, Eigen::Ref<Eigen::VectorXd> out) const {
-  internal::CheckOutputSize(kName, out.size(), rows());
+  internal::CheckOutputSize(kPiecewiseLinearName, out.size(), rows());
   if (t < start_time() || t > end_time()) {
     out.setZero();
     return;

@@ -12,11 +12,11 @@
 namespace caper::math {
 namespace {
 
-constexpr const char* kName = "RotationTrajectory";
+constexpr const char* kRotationTrajectoryName = "RotationTrajectory";
 // Largest |R^T R - I|_2 accepted for a knot before it is projected onto SO(3).
 constexpr double kOrthogonalityTolerance = 1e-3;
 
-std::string Prefix() { return std::string(kName) + ": "; }
+std::string Prefix() { return std::string(kRotationTrajectoryName) + ": "; }
 
 Eigen::Matrix3d CheckedRotation(const Eigen::Matrix3d& R, std::size_t k) {
   if (!R.allFinite()) {
@@ -45,7 +45,7 @@ RotationTrajectory::RotationTrajectory(Breakpoints breaks, std::vector<Eigen::Ma
 
 RotationTrajectory::RotationTrajectory(std::vector<double> breaks,
                                        const std::vector<Eigen::Matrix3d>& rotations)
-    : breaks_(std::move(breaks), kName) {
+    : breaks_(std::move(breaks), kRotationTrajectoryName) {
   if (static_cast<int>(rotations.size()) != breaks_.size()) {
     throw std::invalid_argument(Prefix() + "there are " + std::to_string(rotations.size()) +
                                 " rotations but " + std::to_string(breaks_.size()) +
@@ -64,7 +64,7 @@ RotationTrajectory::RotationTrajectory(std::vector<double> breaks,
 RotationTrajectory RotationTrajectory::FromRotationVectors(
     std::vector<double> breaks, const Eigen::Matrix3d& R0,
     const std::vector<Eigen::Vector3d>& phis) {
-  Breakpoints grid(std::move(breaks), kName);
+  Breakpoints grid(std::move(breaks), kRotationTrajectoryName);
   if (static_cast<int>(phis.size()) != grid.num_segments()) {
     throw std::invalid_argument(Prefix() + "there are " + std::to_string(phis.size()) +
                                 " rotation vectors but " + std::to_string(grid.num_segments()) +

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <chrono>
+
 namespace caper::opt {
 
 /// Wall time spent in a transcription's block evaluations (filled by TimedConstraintSet and
@@ -13,5 +15,10 @@ struct EvaluationTimer {
   int derivative_calls = 0;
   int hessian_calls = 0;
 };
+
+/// Seconds of wall time since `start`, what the timed blocks add to an EvaluationTimer.
+inline double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace caper::opt

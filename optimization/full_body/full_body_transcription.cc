@@ -30,13 +30,13 @@
 #include "optimization/full_body/timed_constraint_set.h"
 #include "optimization/full_body/timed_cost_term.h"
 #include "optimization/jump_task/jump_task_validator.h"
+#include "optimization/nlp/infinity.h"
 #include "optimization/nlp/knot_cost_term.h"
 #include "optimization/nlp/partial_hessian_knot_set.h"
 
 namespace caper::opt {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kGeometryPoints = 16;  // 4 knee + 4 foot spheres + 8 trunk corners (A1)
 constexpr int kGeometryPairs = 16;   // knee/foot spheres of 4 neighbouring leg pairs
 constexpr int kGeometryTrunk = 4;    // foot spheres against the trunk

@@ -12,10 +12,6 @@ const ConstraintSet& NonNull(const std::unique_ptr<ConstraintSet>& inner) {
   return *inner;
 }
 
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
 
 TimedConstraintSet::TimedConstraintSet(std::unique_ptr<ConstraintSet> inner,
@@ -31,7 +27,7 @@ void TimedConstraintSet::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_loc
                                   Eigen::Ref<Eigen::VectorXd> g) const {
   const auto start = std::chrono::steady_clock::now();
   inner_->Evaluate(x_local, g);
-  timer_->value_s += Seconds(start);
+  timer_->value_s += SecondsSince(start);
   ++timer_->value_calls;
 }
 
@@ -39,7 +35,7 @@ void TimedConstraintSet::EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd
                                           Eigen::Ref<Eigen::VectorXd> values) const {
   const auto start = std::chrono::steady_clock::now();
   inner_->EvaluateJacobian(x_local, values);
-  timer_->derivative_s += Seconds(start);
+  timer_->derivative_s += SecondsSince(start);
   ++timer_->derivative_calls;
 }
 
@@ -48,7 +44,7 @@ void TimedConstraintSet::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>
                                          Eigen::Ref<Eigen::VectorXd> values) const {
   const auto start = std::chrono::steady_clock::now();
   inner_->EvaluateHessian(x_local, lambda, values);
-  timer_->hessian_s += Seconds(start);
+  timer_->hessian_s += SecondsSince(start);
   ++timer_->hessian_calls;
 }
 

@@ -12,10 +12,6 @@ const CostTerm& NonNull(const std::unique_ptr<CostTerm>& inner) {
   return *inner;
 }
 
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
 
 TimedCostTerm::TimedCostTerm(std::unique_ptr<CostTerm> inner,
@@ -29,7 +25,7 @@ TimedCostTerm::TimedCostTerm(std::unique_ptr<CostTerm> inner,
 double TimedCostTerm::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_local) const {
   const auto start = std::chrono::steady_clock::now();
   const double value = inner_->Evaluate(x_local);
-  timer_->value_s += Seconds(start);
+  timer_->value_s += SecondsSince(start);
   ++timer_->value_calls;
   return value;
 }
@@ -38,7 +34,7 @@ void TimedCostTerm::EvaluateGradient(const Eigen::Ref<const Eigen::VectorXd>& x_
                                      Eigen::Ref<Eigen::VectorXd> gradient) const {
   const auto start = std::chrono::steady_clock::now();
   inner_->EvaluateGradient(x_local, gradient);
-  timer_->derivative_s += Seconds(start);
+  timer_->derivative_s += SecondsSince(start);
   ++timer_->derivative_calls;
 }
 
@@ -46,7 +42,7 @@ void TimedCostTerm::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x_l
                                     Eigen::Ref<Eigen::VectorXd> values) const {
   const auto start = std::chrono::steady_clock::now();
   inner_->EvaluateHessian(x_local, scale, values);
-  timer_->hessian_s += Seconds(start);
+  timer_->hessian_s += SecondsSince(start);
   ++timer_->hessian_calls;
 }
 

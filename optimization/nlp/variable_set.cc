@@ -5,11 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
-namespace caper::opt {
+#include "optimization/nlp/infinity.h"
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
+namespace caper::opt {
 
 VariableSet::VariableSet(std::string name, int size) : name_(std::move(name)) {
   if (size < 0) {

@@ -6,11 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace caper::opt {
+#include "optimization/nlp/infinity.h"
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
+namespace caper::opt {
 
 const char* ToString(QpStatus status) {
   switch (status) {

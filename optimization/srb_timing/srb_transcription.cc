@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "framework/math/so3.h"
+#include "optimization/nlp/infinity.h"
 #include "optimization/nlp/knot_constraint_set.h"
 #include "optimization/nlp/knot_cost_term.h"
 #include "optimization/nlp/partial_hessian_knot_set.h"
@@ -18,8 +19,6 @@
 namespace caper::opt {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Σ T_i (one knot, any number of phases).
 struct DurationSum {

@@ -14,7 +14,7 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-const std::vector<double> kBreaks = {0.0, 0.1, 0.35, 0.4, 1.0, 1.7};
+const std::vector<double> kHermiteBreaks = {0.0, 0.1, 0.35, 0.4, 1.0, 1.7};
 
 // p(t) = c0 + c1 t + c2 t^2 + c3 t^3, one row per coordinate.
 struct Cubic {
@@ -38,7 +38,8 @@ CubicHermiteTrajectory Sample(const Cubic& p, const std::vector<double>& breaks)
 
 TEST(CubicHermiteTrajectoryTest, ExactOnCubicDataWithExactDerivatives) {
   const Cubic p;
-  for (const auto& breaks : {kBreaks, std::vector<double>{0.0, 0.34, 0.68, 1.02, 1.36, 1.7}}) {
+  for (const auto& breaks :
+       {kHermiteBreaks, std::vector<double>{0.0, 0.34, 0.68, 1.02, 1.36, 1.7}}) {
     const CubicHermiteTrajectory trajectory = Sample(p, breaks);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> time(0.0, 1.7);
@@ -57,15 +58,17 @@ TEST(CubicHermiteTrajectoryTest, ExactOnCubicDataWithExactDerivatives) {
 TEST(CubicHermiteTrajectoryTest, InterpolatesValuesAndDerivativesAtTheKnots) {
   const MatrixXd values = MatrixXd::Random(2, 6);
   const MatrixXd derivatives = MatrixXd::Random(2, 6);
-  const CubicHermiteTrajectory trajectory(kBreaks, values, derivatives);
+  const CubicHermiteTrajectory trajectory(kHermiteBreaks, values, derivatives);
   for (int i = 0; i < 6; ++i) {
-    EXPECT_NEAR((trajectory.value(kBreaks[i]) - values.col(i)).norm(), 0.0, 1e-15) << i;
-    EXPECT_NEAR((trajectory.derivative(kBreaks[i]) - derivatives.col(i)).norm(), 0.0, 1e-13) << i;
+    EXPECT_NEAR((trajectory.value(kHermiteBreaks[i]) - values.col(i)).norm(), 0.0, 1e-15) << i;
+    EXPECT_NEAR((trajectory.derivative(kHermiteBreaks[i]) - derivatives.col(i)).norm(), 0.0, 1e-13)
+        << i;
   }
 }
 
 TEST(CubicHermiteTrajectoryTest, DerivativesMatchFiniteDifferences) {
-  const CubicHermiteTrajectory trajectory(kBreaks, MatrixXd::Random(4, 6), MatrixXd::Random(4, 6));
+  const CubicHermiteTrajectory trajectory(kHermiteBreaks, MatrixXd::Random(4, 6),
+                                          MatrixXd::Random(4, 6));
   const double h = 1e-6;
   for (double t : {0.05, 0.2, 0.37, 0.9, 1.5}) {
     const VectorXd d1 = (trajectory.value(t + h) - trajectory.value(t - h)) / (2 * h);
@@ -77,7 +80,7 @@ TEST(CubicHermiteTrajectoryTest, DerivativesMatchFiniteDifferences) {
 
 TEST(CubicHermiteTrajectoryTest, ClampsOutsideTheRangeAndFillsOutputs) {
   const MatrixXd values = MatrixXd::Random(2, 6);
-  const CubicHermiteTrajectory trajectory(kBreaks, values, MatrixXd::Random(2, 6));
+  const CubicHermiteTrajectory trajectory(kHermiteBreaks, values, MatrixXd::Random(2, 6));
   EXPECT_EQ(trajectory.value(-1.0), VectorXd(values.col(0)));
   EXPECT_EQ(trajectory.value(3.0), VectorXd(values.col(5)));
   EXPECT_EQ(trajectory.derivative(-1.0), VectorXd::Zero(2));
@@ -93,8 +96,8 @@ TEST(CubicHermiteTrajectoryTest, ClampsOutsideTheRangeAndFillsOutputs) {
   EXPECT_THROW(trajectory.derivative(0.5, wrong), std::invalid_argument);
 }
 
-void ExpectInvalid(const std::vector<double>& breaks, const MatrixXd& values,
-                   const MatrixXd& derivatives, const std::string& message) {
+void ExpectHermiteInvalid(const std::vector<double>& breaks, const MatrixXd& values,
+                          const MatrixXd& derivatives, const std::string& message) {
   try {
     CubicHermiteTrajectory trajectory(breaks, values, derivatives);
     FAIL() << "expected std::invalid_argument: " << message;
@@ -104,19 +107,21 @@ void ExpectInvalid(const std::vector<double>& breaks, const MatrixXd& values,
 }
 
 TEST(CubicHermiteTrajectoryTest, ConstructorRejectsBadInput) {
-  ExpectInvalid({0.0, 1.0}, MatrixXd::Zero(2, 2), MatrixXd::Zero(3, 2),
-                "CubicHermiteTrajectory: derivatives has 3 rows but values has 2");
-  ExpectInvalid({0.0, 1.0}, MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 3),
-                "CubicHermiteTrajectory: derivatives has 3 columns but there are 2 breakpoints");
-  ExpectInvalid({0.0, 1.0, 2.0}, MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 3),
-                "CubicHermiteTrajectory: values has 2 columns but there are 3 breakpoints");
+  ExpectHermiteInvalid({0.0, 1.0}, MatrixXd::Zero(2, 2), MatrixXd::Zero(3, 2),
+                       "CubicHermiteTrajectory: derivatives has 3 rows but values has 2");
+  ExpectHermiteInvalid(
+      {0.0, 1.0}, MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 3),
+      "CubicHermiteTrajectory: derivatives has 3 columns but there are 2 breakpoints");
+  ExpectHermiteInvalid({0.0, 1.0, 2.0}, MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 3),
+                       "CubicHermiteTrajectory: values has 2 columns but there are 3 breakpoints");
   MatrixXd inf_derivatives = MatrixXd::Zero(2, 2);
   inf_derivatives(1, 0) = INFINITY;
-  ExpectInvalid({0.0, 1.0}, MatrixXd::Zero(2, 2), inf_derivatives,
-                "CubicHermiteTrajectory: derivatives has a non-finite entry");
-  ExpectInvalid({1.0, 1.0}, MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 2),
-                "CubicHermiteTrajectory: breakpoints must be strictly increasing, but t[1] = 1 is "
-                "not greater than t[0] = 1");
+  ExpectHermiteInvalid({0.0, 1.0}, MatrixXd::Zero(2, 2), inf_derivatives,
+                       "CubicHermiteTrajectory: derivatives has a non-finite entry");
+  ExpectHermiteInvalid(
+      {1.0, 1.0}, MatrixXd::Zero(2, 2), MatrixXd::Zero(2, 2),
+      "CubicHermiteTrajectory: breakpoints must be strictly increasing, but t[1] = 1 is "
+      "not greater than t[0] = 1");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/math/so3.h"
+#include "test/framework/math/random_unit.h"
 
 namespace caper::math {
 namespace {
@@ -13,10 +14,7 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-Vector3d RandomUnit(std::mt19937& rng) {
-  std::normal_distribution<double> normal;
-  return Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
-}
+using testing::RandomUnit;
 
 TEST(ExpTaylor4Test, IsTheTruncatedPowerSeries) {
   std::mt19937 rng(1);

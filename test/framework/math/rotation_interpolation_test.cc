@@ -14,7 +14,6 @@ namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-constexpr double kPi = std::numbers::pi;
 
 Matrix3d AngleAxis(double angle, const Vector3d& axis) {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
@@ -35,16 +34,17 @@ TEST(RotationInterpolationTest, GeodesicHitsBothEndsAndSplitsTheAngle) {
 
 TEST(RotationInterpolationTest, FourPiTurnIsNotTheIdentityPath) {
   const Matrix3d R0 = AngleAxis(0.4, Vector3d(0, 1, 1));
-  const Vector3d phi = 4 * kPi * Vector3d::UnitX();
+  const Vector3d phi = 4 * std::numbers::pi * Vector3d::UnitX();
   // At s = 0.5 the body has turned 360 deg: the same rotation as at the start and the end.
   EXPECT_NEAR((RotationVectorInterpolation(R0, phi, 0.5) - R0).norm(), 0.0, 1e-14);
   EXPECT_NEAR((RotationVectorInterpolation(R0, phi, 1.0) - R0).norm(), 0.0, 1e-14);
   // ... but not in between: a half turn at s = 1/4 and s = 3/4, a quarter turn at s = 1/8.
   for (double s : {0.25, 0.75}) {
-    EXPECT_NEAR(RotationError(R0, RotationVectorInterpolation(R0, phi, s)).norm(), kPi, 1e-12);
+    EXPECT_NEAR(RotationError(R0, RotationVectorInterpolation(R0, phi, s)).norm(), std::numbers::pi,
+                1e-12);
   }
-  EXPECT_NEAR(RotationError(R0, RotationVectorInterpolation(R0, phi, 0.125)).norm(), kPi / 2,
-              1e-14);
+  EXPECT_NEAR(RotationError(R0, RotationVectorInterpolation(R0, phi, 0.125)).norm(),
+              std::numbers::pi / 2, 1e-14);
   // Integrate the body angular velocity recovered from the rotations themselves: the relative
   // rotation over each small step, Log(R_k^T R_k+1), sums to the whole turn.
   const int steps = 1000;
@@ -54,7 +54,7 @@ TEST(RotationInterpolationTest, FourPiTurnIsNotTheIdentityPath) {
     const Matrix3d Rb = RotationVectorInterpolation(R0, phi, static_cast<double>(k + 1) / steps);
     turned += RotationError(Ra, Rb);
   }
-  EXPECT_NEAR(turned.x(), 4 * kPi, 1e-11);
+  EXPECT_NEAR(turned.x(), 4 * std::numbers::pi, 1e-11);
   EXPECT_NEAR(turned.tail<2>().norm(), 0.0, 1e-11);
   // The closed form agrees with the integral: phi / duration over a duration of 1.
   EXPECT_NEAR((RotationVectorBodyAngularVelocity(phi, 1.0) - turned).norm(), 0.0, 1e-11);

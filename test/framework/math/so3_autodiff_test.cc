@@ -10,6 +10,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "framework/math/so3.h"
+#include "test/framework/math/random_unit.h"
 
 namespace caper::math {
 namespace {
@@ -18,12 +19,8 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Ad = Eigen::AutoDiffScalar<Eigen::VectorXd>;
 using Ad3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
-constexpr double kPi = std::numbers::pi;
 
-Vector3d RandomUnit(std::mt19937& rng) {
-  std::normal_distribution<double> normal;
-  return Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
-}
+using testing::RandomUnit;
 
 // x as AutoDiff variables, derivative k = unit vector k of size n.
 template <int Rows, int Cols>
@@ -67,7 +64,8 @@ Eigen::VectorXd Flatten(const Matrix3d& M) {
 TEST(So3AutoDiffTest, ExpDerivativesMatchFiniteDifferences) {
   std::mt19937 rng(1);
   // Includes both sides of the series switch at theta = 1e-3, and 0 exactly.
-  for (double angle : {0.0, 1e-9, 9.99e-4, 1.001e-3, 0.5, 2.0, kPi - 1e-4, kPi, 4.0}) {
+  for (double angle :
+       {0.0, 1e-9, 9.99e-4, 1.001e-3, 0.5, 2.0, std::numbers::pi - 1e-4, std::numbers::pi, 4.0}) {
     const Vector3d w = angle * RandomUnit(rng);
     const Eigen::MatrixXd ad = DerivativesOf(Exp(Seed(w)).reshaped(), 3);
     const auto f = [](const Eigen::VectorXd& x) { return Flatten(Exp(Vector3d(x))); };
@@ -86,7 +84,7 @@ TEST(So3AutoDiffTest, ExpTaylor4DerivativesMatchFiniteDifferences) {
 TEST(So3AutoDiffTest, LogDerivativesMatchFiniteDifferencesInAllNineEntries) {
   // Perturbing each entry of R leaves SO(3): this is what an optimizer sees.
   std::mt19937 rng(2);
-  for (double angle : {0.0, 1e-9, 1e-4, 0.5, 2.0, 2.3, 2.4, 3.0, kPi - 1e-3}) {
+  for (double angle : {0.0, 1e-9, 1e-4, 0.5, 2.0, 2.3, 2.4, 3.0, std::numbers::pi - 1e-3}) {
     const Matrix3d R = Eigen::AngleAxisd(angle, RandomUnit(rng)).toRotationMatrix();
     const Eigen::Matrix<Ad, 3, 3> R_ad = Seed(R);
     const Eigen::MatrixXd ad = DerivativesOf(Log(R_ad), 9);
@@ -103,11 +101,11 @@ TEST(So3AutoDiffTest, LogDerivativesAreFiniteAtExactlyPi) {
   // derivative along the rotation's own axis is still exact: d|Log| / dtheta = 1.
   for (const Vector3d& axis :
        {Vector3d(Vector3d::UnitZ()), Vector3d(Vector3d(1, 2, 3).normalized())}) {
-    const Matrix3d R = Eigen::AngleAxisd(kPi, axis).toRotationMatrix();
+    const Matrix3d R = Eigen::AngleAxisd(std::numbers::pi, axis).toRotationMatrix();
     const Eigen::MatrixXd J = DerivativesOf(Log(Seed(R)), 9);
     EXPECT_TRUE(J.allFinite());
     Eigen::Matrix<Ad, 3, 1> w;
-    for (int k = 0; k < 3; ++k) w(k) = Ad(kPi * axis(k), 1, 0);
+    for (int k = 0; k < 3; ++k) w(k) = Ad(std::numbers::pi * axis(k), 1, 0);
     // Seeded along d/dtheta: w = theta axis, derivative axis.
     for (int k = 0; k < 3; ++k) w(k).derivatives()(0) = axis(k);
     const Eigen::Matrix<Ad, 3, 1> back = Log(Exp(w));
@@ -122,10 +120,11 @@ TEST(So3AutoDiffTest, LogDerivativesAreFiniteAtExactlyPi) {
 TEST(So3AutoDiffTest, LogOfExpHasTheIdentityDerivative) {
   // d/dw Log(Exp(w)) = I exactly for |w| < pi, through every branch of both functions.
   std::mt19937 rng(3);
-  for (double angle : {0.0, 1e-12, 1e-6, 9.99e-4, 1.001e-3, 0.5, 2.3, 2.4, 3.0, kPi - 1e-6}) {
+  for (double angle :
+       {0.0, 1e-12, 1e-6, 9.99e-4, 1.001e-3, 0.5, 2.3, 2.4, 3.0, std::numbers::pi - 1e-6}) {
     const Vector3d w = angle * RandomUnit(rng);
     const Eigen::MatrixXd J = DerivativesOf(Log(Exp(Seed(w))), 3);
-    EXPECT_NEAR((J - Matrix3d::Identity()).norm(), 0.0, 1e-9 / (kPi - angle)) << angle;
+    EXPECT_NEAR((J - Matrix3d::Identity()).norm(), 0.0, 1e-9 / (std::numbers::pi - angle)) << angle;
   }
 }
 

@@ -10,19 +10,15 @@
 #include <Eigen/Geometry>
 
 #include "framework/math/smoothstep.h"
+#include "test/framework/math/random_unit.h"
 
 namespace caper::math {
 namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-constexpr double kPi = std::numbers::pi;
 
-Vector3d RandomUnit(std::mt19937& rng) {
-  std::normal_distribution<double> normal;
-  Vector3d v(normal(rng), normal(rng), normal(rng));
-  return v.normalized();
-}
+using testing::RandomUnit;
 
 // Rotation built independently of the code under test.
 Matrix3d AngleAxis(double angle, const Vector3d& axis) {
@@ -32,8 +28,23 @@ Matrix3d AngleAxis(double angle, const Vector3d& axis) {
 // Angles over the whole range, including the branch points of Exp (1e-3), of Log (tan = 1e-3 and
 // ~134 deg) and the ends 0 and pi.
 std::vector<double> TestAngles() {
-  return {1e-12, 1e-9, 1e-6, 9.99e-4, 1.001e-3, 1e-2,       0.1,        0.5,       1.0,
-          2.0,   2.33, 2.35, 2.5,     3.0,      kPi - 1e-3, kPi - 1e-6, kPi - 1e-9};
+  return {1e-12,
+          1e-9,
+          1e-6,
+          9.99e-4,
+          1.001e-3,
+          1e-2,
+          0.1,
+          0.5,
+          1.0,
+          2.0,
+          2.33,
+          2.35,
+          2.5,
+          3.0,
+          std::numbers::pi - 1e-3,
+          std::numbers::pi - 1e-6,
+          std::numbers::pi - 1e-9};
 }
 
 TEST(So3Test, HatIsTheCrossProductAndVeeInvertsIt) {
@@ -54,7 +65,8 @@ TEST(So3Test, HatIsTheCrossProductAndVeeInvertsIt) {
 
 TEST(So3Test, ExpIsARotationAndMatchesAngleAxis) {
   std::mt19937 rng(2);
-  for (double angle : {0.0, 1e-12, 1e-7, 9.99e-4, 1.001e-3, 0.3, 1.0, 3.0, kPi, 5.0, 12.0}) {
+  for (double angle :
+       {0.0, 1e-12, 1e-7, 9.99e-4, 1.001e-3, 0.3, 1.0, 3.0, std::numbers::pi, 5.0, 12.0}) {
     const Vector3d axis = RandomUnit(rng);
     const Matrix3d R = Exp((angle * axis).eval());
     EXPECT_NEAR((R.transpose() * R - Matrix3d::Identity()).norm(), 0.0, 1e-14) << angle;
@@ -81,7 +93,7 @@ TEST(So3Test, ExpLogRoundTripOverAllAngles) {
 
 TEST(So3Test, LogExpRoundTripBelowPi) {
   std::mt19937 rng(4);
-  std::uniform_real_distribution<double> angle_dist(0.0, kPi - 1e-6);
+  std::uniform_real_distribution<double> angle_dist(0.0, std::numbers::pi - 1e-6);
   for (int trial = 0; trial < 200; ++trial) {
     const Vector3d w = angle_dist(rng) * RandomUnit(rng);
     EXPECT_NEAR((Log(Exp(w)) - w).norm(), 0.0, 1e-12) << w.transpose();
@@ -94,17 +106,17 @@ TEST(So3Test, LogAtIdentityAndExactlyPi) {
   const std::vector<Vector3d> axes = {Vector3d::UnitX(), Vector3d::UnitY(), Vector3d::UnitZ(),
                                       RandomUnit(rng), RandomUnit(rng)};
   for (const Vector3d& axis : axes) {
-    const Matrix3d R = AngleAxis(kPi, axis);
+    const Matrix3d R = AngleAxis(std::numbers::pi, axis);
     const Vector3d w = Log(R);
     ASSERT_TRUE(w.allFinite());
-    EXPECT_NEAR(w.norm(), kPi, 1e-14);
+    EXPECT_NEAR(w.norm(), std::numbers::pi, 1e-14);
     // Either sign of the axis is a correct answer at pi.
     EXPECT_NEAR(std::abs(w.normalized().dot(axis)), 1.0, 1e-14);
     EXPECT_NEAR((Exp(w) - R).norm(), 0.0, 1e-14);
   }
   // The exact matrix diag(1, -1, -1) (rotation by pi about x).
   const Vector3d w = Log(Vector3d(1, -1, -1).asDiagonal().toDenseMatrix());
-  EXPECT_NEAR(std::abs(w.x()), kPi, 1e-15);
+  EXPECT_NEAR(std::abs(w.x()), std::numbers::pi, 1e-15);
   EXPECT_EQ(w.y(), 0.0);
   EXPECT_EQ(w.z(), 0.0);
 }
@@ -112,7 +124,8 @@ TEST(So3Test, LogAtIdentityAndExactlyPi) {
 TEST(So3Test, LogOfANearlyOrthogonalMatrixKeepsTheAngle) {
   std::mt19937 rng(6);
   std::uniform_real_distribution<double> noise(-1e-6, 1e-6);
-  for (double angle : {0.0, 1e-9, 1e-4, 0.5, 2.0, 2.34, 3.0, kPi - 1e-6, kPi}) {
+  for (double angle :
+       {0.0, 1e-9, 1e-4, 0.5, 2.0, 2.34, 3.0, std::numbers::pi - 1e-6, std::numbers::pi}) {
     for (int trial = 0; trial < 10; ++trial) {
       const Vector3d axis = RandomUnit(rng);
       Matrix3d R = AngleAxis(angle, axis);
@@ -125,9 +138,9 @@ TEST(So3Test, LogOfANearlyOrthogonalMatrixKeepsTheAngle) {
   // A uniformly scaled rotation (cosine of the trace beyond [-1, 1]): no NaN.
   for (double scale : {1.001, 0.999}) {
     EXPECT_TRUE(Log((scale * Matrix3d::Identity()).eval()).allFinite());
-    const Vector3d w = Log((scale * AngleAxis(kPi, Vector3d::UnitZ())).eval());
+    const Vector3d w = Log((scale * AngleAxis(std::numbers::pi, Vector3d::UnitZ())).eval());
     ASSERT_TRUE(w.allFinite());
-    EXPECT_NEAR(w.norm(), kPi, 1e-12);
+    EXPECT_NEAR(w.norm(), std::numbers::pi, 1e-12);
   }
 }
 
@@ -182,7 +195,7 @@ TEST(So3Test, RightJacobianLinearizesExpToSecondOrder) {
 
 TEST(So3Test, RightJacobianInverseInvertsIt) {
   std::mt19937 rng(9);
-  for (double angle : {0.0, 1e-7, 9.9e-3, 1.01e-2, 0.5, 2.0, kPi, 5.0}) {
+  for (double angle : {0.0, 1e-7, 9.9e-3, 1.01e-2, 0.5, 2.0, std::numbers::pi, 5.0}) {
     const Vector3d w = angle * RandomUnit(rng);
     EXPECT_NEAR((RightJacobianInverse(w) * RightJacobian(w) - Matrix3d::Identity()).norm(), 0.0,
                 1e-13)
@@ -226,7 +239,7 @@ TEST(So3Test, OrthogonalityErrorIsTheSpectralNorm) {
 
 TEST(So3Test, QuaternionsMatchEigen) {
   std::mt19937 rng(11);
-  for (double angle : {0.0, 1e-8, 0.5, 2.0, 3.0, kPi - 1e-9, kPi}) {
+  for (double angle : {0.0, 1e-8, 0.5, 2.0, 3.0, std::numbers::pi - 1e-9, std::numbers::pi}) {
     for (const Vector3d& axis : {Vector3d(Vector3d::UnitX()), Vector3d(Vector3d::UnitY()),
                                  Vector3d(Vector3d::UnitZ()), RandomUnit(rng)}) {
       const Eigen::Quaterniond q(Eigen::AngleAxisd(angle, axis));

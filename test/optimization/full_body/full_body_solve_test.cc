@@ -15,7 +15,7 @@ using testing::A1Model;
 using testing::HopReference;
 using testing::HopTask;
 
-FullBodyOptions ReducedOptions() {
+FullBodyOptions ReducedSolveOptions() {
   FullBodyOptions options;
   options.dt = 0.02;
   // The hand-made hop reference ends at the take-off COM height with the joints at the standing
@@ -32,7 +32,7 @@ FullBodyOptions ReducedOptions() {
 TEST(FullBodySolveTest, VerticalHopSatisfiesDynamicsAndLimits) {
   const multibody::Model model = A1Model();
   const JumpTask task = HopTask(3);
-  FullBodyOptions options = ReducedOptions();
+  FullBodyOptions options = ReducedSolveOptions();
   const FullBodyResult result =
       SolveFullBody(model, task, HopReference(model, 0.16, 0.16), options);
   ASSERT_TRUE(result.ok()) << ToString(result.solver.status) << " " << result.solver.backend_status
@@ -85,7 +85,7 @@ TEST(FullBodySolveTest, HopWithKnotStepsPerPhaseSatisfiesDynamicsAndLimits) {
   JumpTask task = HopTask(3);
   task.full_body.dt = 0.01;
   task.full_body.phase_dt = {{"flight", 0.02}};
-  FullBodyOptions options = ReducedOptions();
+  FullBodyOptions options = ReducedSolveOptions();
   options.dt = 0.0;  // the task's steps
   const FullBodyResult result =
       SolveFullBody(model, task, HopReference(model, 0.16, 0.16), options);

@@ -14,7 +14,6 @@
 namespace caper::opt {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 using Names = std::vector<std::string>;
 
 TEST(JumpTaskBuiltinTest, ThePapersEightJumpsShip) {
@@ -93,16 +92,21 @@ TEST(JumpTaskBuiltinTest, SchedulesFollowSectionIVA) {
 }
 
 TEST(JumpTaskBuiltinTest, RotationsAreUnwrapped) {
-  EXPECT_TRUE(LoadTask("barrel_roll")
-                  .target_rotation_vector.isApprox(Eigen::Vector3d(2 * kPi, 0, 0), 1e-14));
-  EXPECT_TRUE(LoadTask("double_barrel_roll")
-                  .target_rotation_vector.isApprox(Eigen::Vector3d(4 * kPi, 0, 0), 1e-14));
-  EXPECT_TRUE(LoadTask("double_backflip")
-                  .target_rotation_vector.isApprox(Eigen::Vector3d(0, -4 * kPi, 0), 1e-14));
-  EXPECT_TRUE(LoadTask("spin_jump_90")
-                  .target_rotation_vector.isApprox(Eigen::Vector3d(0, 0, kPi / 2), 1e-14));
+  EXPECT_TRUE(
+      LoadTask("barrel_roll")
+          .target_rotation_vector.isApprox(Eigen::Vector3d(2 * std::numbers::pi, 0, 0), 1e-14));
+  EXPECT_TRUE(
+      LoadTask("double_barrel_roll")
+          .target_rotation_vector.isApprox(Eigen::Vector3d(4 * std::numbers::pi, 0, 0), 1e-14));
+  EXPECT_TRUE(
+      LoadTask("double_backflip")
+          .target_rotation_vector.isApprox(Eigen::Vector3d(0, -4 * std::numbers::pi, 0), 1e-14));
+  EXPECT_TRUE(
+      LoadTask("spin_jump_90")
+          .target_rotation_vector.isApprox(Eigen::Vector3d(0, 0, std::numbers::pi / 2), 1e-14));
   const JumpTask diagonal = LoadTask("diagonal_jump");
-  EXPECT_TRUE(diagonal.target_rotation_vector.isApprox(Eigen::Vector3d(0, 0, kPi / 4), 1e-14));
+  EXPECT_TRUE(
+      diagonal.target_rotation_vector.isApprox(Eigen::Vector3d(0, 0, std::numbers::pi / 4), 1e-14));
   EXPECT_TRUE(diagonal.target_position.head<2>().isApprox(Eigen::Vector2d(0.4, -0.3)));
   EXPECT_NEAR(LoadTask("lateral_jump").target_position.y(), 0.3, 1e-15);
   EXPECT_NEAR(LoadTask("forward_jump").target_position.x(), 0.6, 1e-15);

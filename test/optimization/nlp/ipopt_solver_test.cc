@@ -240,7 +240,7 @@ void BuildHs071InUnits(Program& program, const Eigen::Vector4d& u, bool scaled) 
   inputs << 0, 1, 2, 3;
   auto& g = program.AddConstraintSet(
       MakeKnotConstraintSet("constraints", {"y"}, inputs, Hs071InUnitsConstraints{{u}}));
-  g.SetBounds(Eigen::Vector2d(25.0, 40000.0), Eigen::Vector2d(testing::kInf, 40000.0));
+  g.SetBounds(Eigen::Vector2d(25.0, 40000.0), Eigen::Vector2d(opt::kInf, 40000.0));
   program.AddCostTerm(std::make_unique<KnotCostTerm<Hs071InUnitsCost, 4>>(
       "cost", std::vector<std::string>{"y"}, inputs, Hs071InUnitsCost{{u}}));
   program.AddVariableSet(VariableSet("z", Eigen::VectorXd::Ones(1), Eigen::VectorXd::Ones(1),

@@ -9,13 +9,12 @@
 
 #include "optimization/nlp/constraint_set.h"
 #include "optimization/nlp/cost_term.h"
+#include "optimization/nlp/infinity.h"
 #include "optimization/nlp/knot_constraint_set.h"
 #include "optimization/nlp/knot_cost_term.h"
 #include "optimization/nlp/program.h"
 
 namespace caper::opt::testing {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Hock-Schittkowski 71: min x0 x3 (x0 + x1 + x2) + x2
 //   s.t. x0 x1 x2 x3 >= 25, Σ xi² = 40, 1 <= x <= 5; start (1, 5, 5, 1).

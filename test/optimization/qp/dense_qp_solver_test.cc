@@ -12,7 +12,6 @@ namespace caper::opt {
 namespace {
 
 using testing::ExpectKkt;
-using testing::kInf;
 
 TEST(DenseQpSolverTest, UnconstrainedMinimum) {
   DenseQp qp;

@@ -14,13 +14,12 @@
 
 #include "optimization/nlp/constraint_set.h"
 #include "optimization/nlp/cost_term.h"
+#include "optimization/nlp/infinity.h"
 #include "optimization/nlp/program.h"
 #include "optimization/qp/dense_qp.h"
 #include "optimization/qp/dense_qp_solution.h"
 
 namespace caper::opt::testing {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // [A_eq; A_in] x with bounds [b_eq, b_eq] and [-inf, b_in].
 class LinearRows final : public ConstraintSet {

@@ -14,13 +14,14 @@
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/urdf_parser.h"
 #include "systems/controllers/leg_kinematics.h"
+#include "test/support/a1_model.h"
 
 namespace caper {
 namespace {
 
-const std::vector<std::string> kFeet{"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
+using test::kA1FootFrames;
 
-multibody::Model A1Model() { return multibody::ModelFromUrdfFile(a1::A1UrdfPath()); }
+using test::A1Model;
 
 // A1 configuration: base somewhere, tilted, legs at the given (hip, thigh, calf) for every leg.
 Eigen::VectorXd A1Configuration(double hip, double thigh, double calf) {
@@ -33,7 +34,7 @@ Eigen::VectorXd A1Configuration(double hip, double thigh, double calf) {
 }
 
 TEST(LegKinematics, FindsTheA1LegsAndHipsFromTheTree) {
-  const LegKinematics legs(A1Model(), kFeet);
+  const LegKinematics legs(A1Model(), kA1FootFrames);
   ASSERT_EQ(legs.num_feet(), 4);
   EXPECT_EQ(legs.num_joints(), 12);
   EXPECT_EQ(legs.layout().joint_position_offset, 7);
@@ -50,7 +51,7 @@ TEST(LegKinematics, FindsTheA1LegsAndHipsFromTheTree) {
 }
 
 TEST(LegKinematics, FootPositionMatchesTheClosedFormInAnyBasePose) {
-  LegKinematics legs(A1Model(), kFeet);
+  LegKinematics legs(A1Model(), kA1FootFrames);
   // Hip at 0: the leg is planar: p = (−l sin θ − l sin(θ+φ), ∓0.0838, −l cos θ − l cos(θ+φ)).
   const double l = 0.2, t = 0.9, c = -1.8;
   legs.Update(A1Configuration(0.0, t, c));
@@ -71,7 +72,7 @@ TEST(LegKinematics, FootPositionMatchesTheClosedFormInAnyBasePose) {
 }
 
 TEST(LegKinematics, JacobianMatchesFiniteDifferencesOfTheFootPosition) {
-  LegKinematics legs(A1Model(), kFeet);
+  LegKinematics legs(A1Model(), kA1FootFrames);
   Eigen::VectorXd q = A1Configuration(0.0, 0.0, 0.0);
   const double angles[12] = {0.3, 0.7, -1.5, -0.2, 1.1, -2.0, 0.5, 0.4, -1.2, -0.6, 1.3, -1.0};
   for (int j = 0; j < 12; ++j) q[7 + j] = angles[j];
@@ -160,7 +161,7 @@ TEST(LegKinematics, WorksForAnyTreeAndNamesWhatItCannotResolve) {
 TEST(CartesianPdController, ComputesTheFeedForwardTorqueOfAKnownError) {
   const multibody::Model model = A1Model();
   const Eigen::Vector3d kp(500, 400, 300), kd(10, 8, 6);
-  CartesianPdController pd(model, kFeet, kp, kd);
+  CartesianPdController pd(model, kA1FootFrames, kp, kd);
   Simulator simulator(pd);
   Context& context = simulator.get_mutable_context();
 
@@ -216,7 +217,8 @@ TEST(CartesianPdController, ComputesTheFeedForwardTorqueOfAKnownError) {
 TEST(CartesianPdController, RejectsNegativeGains) {
   EXPECT_THAT(
       [] {
-        CartesianPdController(A1Model(), kFeet, Eigen::Vector3d(1, -1, 1), Eigen::Vector3d::Ones());
+        CartesianPdController(A1Model(), kA1FootFrames, Eigen::Vector3d(1, -1, 1),
+                              Eigen::Vector3d::Ones());
       },
       ::testing::ThrowsMessage<std::invalid_argument>(
           "CartesianPdController: gains must be finite and non-negative"));

@@ -16,13 +16,14 @@
 #include "models/multibody/center_of_mass.h"
 #include "models/multibody/rnea.h"
 #include "models/multibody/urdf_parser.h"
+#include "test/support/a1_model.h"
 
 namespace caper {
 namespace {
 
-const std::vector<std::string> kFeet{"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
+using test::kA1FootFrames;
 
-multibody::Model A1Model() { return multibody::ModelFromUrdfFile(a1::A1UrdfPath()); }
+using test::A1Model;
 
 // The A1 standing at (0, 0, 0.27), level, legs at (0, 0.9, −1.8); at rest.
 Eigen::VectorXd StandingState() {
@@ -41,7 +42,7 @@ struct Outputs {
 class LandingQpTest : public ::testing::Test {
  protected:
   void Make(const LandingQpParameters& parameters = {}) {
-    controller_ = std::make_unique<LandingQpController>(model_, kFeet, parameters);
+    controller_ = std::make_unique<LandingQpController>(model_, kA1FootFrames, parameters);
     simulator_ = std::make_unique<Simulator>(*controller_);
   }
   Context& context() { return simulator_->get_mutable_context(); }
@@ -84,7 +85,7 @@ class LandingQpTest : public ::testing::Test {
     Eigen::Matrix<double, 6, 1> w = Eigen::Matrix<double, 6, 1>::Zero();
     for (int i = 0; i < 4; ++i) {
       const Eigen::Vector3d f = run.grf.segment<3>(3 * i);
-      const Eigen::Vector3d foot = data.oMf[model_.FrameIndex(kFeet[i])].translation();
+      const Eigen::Vector3d foot = data.oMf[model_.FrameIndex(kA1FootFrames[i])].translation();
       w.head<3>() += f;
       w.tail<3>() += (foot - com).cross(f);
     }
@@ -244,18 +245,20 @@ TEST(LandingQpController, RejectsBadParametersAndModels) {
   const multibody::Model model = A1Model();
   LandingQpParameters bad;
   bad.min_normal_force = 300.0;
-  EXPECT_THAT([&] { LandingQpController(model, kFeet, bad); },
+  EXPECT_THAT([&] { LandingQpController(model, kA1FootFrames, bad); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   "LandingQpController: need 0 <= min_normal_force <= max_normal_force"));
   bad = {};
   bad.inertia(0, 1) = 0.5;
-  EXPECT_THAT([&] { LandingQpController(model, kFeet, bad); },
+  EXPECT_THAT([&] { LandingQpController(model, kA1FootFrames, bad); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   "LandingQpController: inertia must be symmetric positive definite"));
   multibody::UrdfOptions fixed;
   fixed.floating_base = false;
   EXPECT_THAT(
-      [&] { LandingQpController(multibody::ModelFromUrdfFile(a1::A1UrdfPath(), fixed), kFeet); },
+      [&] {
+        LandingQpController(multibody::ModelFromUrdfFile(a1::A1UrdfPath(), fixed), kA1FootFrames);
+      },
       ::testing::ThrowsMessage<std::invalid_argument>(
           "LandingQpController: the model needs a floating base (a free joint with a "
           "quaternion)"));

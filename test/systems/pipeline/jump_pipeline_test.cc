@@ -12,11 +12,12 @@
 #include "systems/pipeline/jump_simulation.h"
 #include "systems/planners/full_body_planner.h"
 #include "systems/plant/a1_plant.h"
+#include "test/support/a1_model.h"
 
 namespace caper {
 namespace {
 
-const std::vector<std::string> kFeet{"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
+using test::kA1FootFrames;
 
 // A plan that holds q0 at rest for `knots` knots (the controllers' references are the posture).
 opt::JointPlan HoldPlan(const multibody::Model& model, const Eigen::VectorXd& q0, int knots) {
@@ -27,7 +28,7 @@ opt::JointPlan HoldPlan(const multibody::Model& model, const Eigen::VectorXd& q0
   plan.q = q0.replicate(1, knots);
   plan.v = Eigen::MatrixXd::Zero(18, knots);
   plan.joint_torques = Eigen::MatrixXd::Zero(12, knots);
-  LegKinematics legs(model, kFeet);
+  LegKinematics legs(model, kA1FootFrames);
   legs.Update(q0);
   plan.foot_positions.resize(12, knots);
   for (int f = 0; f < 4; ++f) {
@@ -95,7 +96,7 @@ TEST(ApplyLandingExtensionTest, FeetMoveAlongTheImpactVelocityAndJointsFollow) {
   ApplyLandingExtension(model, options, &plan);
   // Horizontal velocity (2, -1) · 0.02 s = (0.04, -0.02), |.| = 0.0447 > 0.03: scaled to 0.03.
   const Eigen::Vector3d expected = Eigen::Vector3d(2.0, -1.0, 0.0).normalized() * 0.03;
-  LegKinematics legs(model, kFeet);
+  LegKinematics legs(model, kA1FootFrames);
   for (int k = 0; k < 21; ++k) {
     const double s = k < 10 ? 0.0 : std::min(1.0, (k - 10 + 1) / 5.5);
     legs.Update(plan.q.col(k));
