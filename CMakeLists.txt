@@ -27,7 +27,7 @@ endif()
 
 # GCC collects its own heap's garbage each time it grows by its size (from 128 MB); on these
 # template-heavy units that is ~15 % of the compile time. Collecting from 1 GB and at 5x growth
-# costs ~20 % more memory (the largest unit peaks near 5 GB).
+# costs ~20 % more memory (the largest unit, full_body_transcription.cc, peaks at 3.1 GB).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(--param=ggc-min-expand=400 --param=ggc-min-heapsize=1048576)
 endif()

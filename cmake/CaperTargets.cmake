@@ -17,16 +17,16 @@ function(caper_set_warnings target)
   endif()
 endfunction()
 
-# caper_compile_in_batches(TARGET): compiles the target's .cc files as batches of
-# CAPER_BATCH_SIZE, each one generated file that includes them (a unity build). A cold build
-# spends most of its time parsing Eigen, GoogleTest and CLI11 and instantiating the same Eigen
-# expressions in every file; a batch does that once (-45 % compiler time from nothing). CMake's
-# own UNITY_BUILD writes absolute paths into its batch files, which would make every clone in
-# another folder miss ccache; these include paths relative to the source root (on the include
-# path, and relative on the command line through CCACHE_BASEDIR), so clones share hits. A file
-# with SKIP_UNITY_BUILD_INCLUSION set (a heavy one, so it runs beside the batches) and generated
-# files are compiled alone. -DCAPER_BATCH_SIZE=1 compiles every file alone (faster rebuilds
-# while editing one file).
+# caper_compile_in_batches(TARGET): compiles the target's .cc files CAPER_BATCH_SIZE at a time,
+# each batch one generated file that includes them (a unity build). A cold build spends most of
+# its time parsing Eigen, GoogleTest and CLI11 and instantiating the same Eigen expressions in
+# every file; a batch does that once (from nothing, with the GCC heap parameters of
+# CMakeLists.txt: 2511 -> 1360 compiler-s; RESULTS.md). CMake's own UNITY_BUILD writes absolute
+# paths into its batch files, so a clone in another folder misses ccache on every unit; these
+# include paths relative to the source root (on the include path, and relative on the command
+# line through CCACHE_BASEDIR), so clones share hits. Files with SKIP_UNITY_BUILD_INCLUSION (the
+# heavy ones, which then compile beside the batches) and generated files compile alone.
+# -DCAPER_BATCH_SIZE=1 compiles every file alone, so that editing one file recompiles only it.
 set(CAPER_BATCH_SIZE 8 CACHE STRING "Source files per compiled batch (1: each file alone)")
 function(caper_compile_in_batches target)
   if(CAPER_BATCH_SIZE LESS_EQUAL 1)
