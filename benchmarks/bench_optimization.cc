@@ -3,7 +3,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <limits>
 #include <memory>
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-# The two transcriptions take 1.5-4 min each to compile (AutoDiff instantiations of every knot
+# The two transcriptions take 95 s and 150 s to compile (AutoDiff instantiations of every knot
 # functor): alone, they compile beside the batches instead of lengthening one.
 set_source_files_properties(full_body/full_body_transcription.cc srb_timing/srb_transcription.cc
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -1,7 +1,6 @@
 #include "optimization/nlp/variable_set.h"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 

@@ -1,11 +1,10 @@
 #include "optimization/qp/dense_qp.h"
 
-#include <limits>
+#include "optimization/nlp/infinity.h"
 
 namespace caper::opt {
 
 void DenseQp::Resize(int n, int num_eq, int num_in) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   hessian.setZero(n, n);
   gradient.setZero(n);
   equality_matrix.setZero(num_eq, n);

@@ -2,7 +2,6 @@
 
 // Small NLPs with known optima, shared by the NLP tests.
 
-#include <limits>
 #include <memory>
 
 #include <Eigen/Core>

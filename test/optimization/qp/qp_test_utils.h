@@ -4,7 +4,6 @@
 // NLP Program (for Ipopt), and an independent KKT check.
 
 #include <algorithm>
-#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
