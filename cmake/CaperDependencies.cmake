@@ -3,6 +3,10 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Sequential MUMPS (libmumps-seq-dev, which Ipopt's package depends on), called directly by the
+# MA57 adapter (optimization/linear_solver/mumps_ma57_adapter.h). No CMake or pkg-config file.
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_library(MUMPS_DMUMPS_SEQ dmumps_seq REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(SUNDIALS REQUIRED)
 find_package(urdfdom REQUIRED)

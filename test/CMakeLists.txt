@@ -4,7 +4,8 @@ caper_add_tests(framework_tests DIRS framework/core framework/primitives framewo
                 DEPS caper_framework caper_example_msd)
 caper_add_tests(models_tests DIRS models/multibody models/srb models/contact models/a1
                 DEPS caper_models caper_framework)
-caper_add_tests(optimization_tests DIRS optimization/nlp optimization/qp optimization/srb_timing
+caper_add_tests(optimization_tests DIRS optimization/nlp optimization/linear_solver optimization/qp
+                optimization/srb_timing
                 optimization/full_body optimization/jump_task optimization/plan_io
                 DEPS caper_optimization)
 # The caper CLI's model command is tested by running the built binary.

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +13,8 @@
 
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
+
+#include "optimization/linear_solver/mumps_ma57_adapter.h"
 
 namespace caper::opt {
 
@@ -292,6 +296,23 @@ void CheckWarmStart(const Program& program, const SolverResult& warm) {
   }
 }
 
+template <class T>
+T OptionOr(const std::map<std::string, T>& options, const std::string& name, T fallback) {
+  const auto it = options.find(name);
+  return it == options.end() ? fallback : it->second;
+}
+
+// The MA57 adapter's MUMPS settings from the pass-through names of Ipopt's MUMPS interface.
+MumpsMa57Settings MumpsSettings(const SolverOptions& options) {
+  MumpsMa57Settings s;
+  s.ordering = OptionOr(options.int_options, "mumps_pivot_order", s.ordering);
+  s.scaling = OptionOr(options.int_options, "mumps_scaling", s.scaling);
+  s.permuting_scaling =
+      OptionOr(options.int_options, "mumps_permuting_scaling", s.permuting_scaling);
+  s.memory_percent = OptionOr(options.int_options, "mumps_mem_percent", s.memory_percent);
+  return s;
+}
+
 // OpenBLAS reads OPENBLAS_NUM_THREADS when it loads, before main; its setter is looked up at run
 // time so that another BLAS (or none found by that name) leaves the threads alone.
 void UseOneBlasThread() {
@@ -331,6 +352,17 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
     SetOption(*app, "warm_start_bound_push", 1e-9);
     SetOption(*app, "warm_start_mult_bound_push", 1e-9);
   }
+  // MUMPS through the MA57 adapter, whose instances live in this session. MC19, the loader's
+  // default system scaling, is not in the adapter (MUMPS scales for itself).
+  std::optional<MumpsMa57Session> mumps_session;
+  if (options.linear_solver == IpoptLinearSolver::kMumpsAllColumns &&
+      options.string_options.count("linear_solver") == 0) {
+    mumps_session.emplace(MumpsSettings(options));
+    SetOption(*app, "linear_solver", std::string("ma57"));
+    SetOption(*app, "linear_system_scaling", std::string("none"));
+    SetOption(*app, "ma57_pivtol", OptionOr(options.double_options, "mumps_pivtol", 1e-6));
+    SetOption(*app, "ma57_pivtolmax", OptionOr(options.double_options, "mumps_pivtolmax", 0.1));
+  }
   for (const auto& [name, value] : options.string_options) SetOption(*app, name, value);
   for (const auto& [name, value] : options.int_options) SetOption(*app, name, value);
   for (const auto& [name, value] : options.double_options) SetOption(*app, name, value);
@@ -353,6 +385,9 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
 
   result.status = ToSolverStatus(status);
   result.backend_status = std::string("Ipopt: ") + IpoptStatusName(status);
+  if (mumps_session && !mumps_session->last_error().empty()) {
+    result.backend_status += " (" + mumps_session->last_error() + ")";
+  }
   if (!finalized) {
     result.x = options.warm_start != nullptr ? options.warm_start->x : program.InitialValues();
   }

@@ -13,6 +13,11 @@ namespace caper::opt {
 /// small bound pushes, and hands Ipopt the previous x, λ, z_L and z_U. The pass-through maps
 /// are applied last, so they win. The banner is suppressed (`sb yes`).
 ///
+/// The linear solver (SolverOptions::linear_solver): by default MUMPS through Ipopt's MA57
+/// interface (`linear_solver ma57`, `linear_system_scaling none`, ma57_pivtol/ma57_pivtolmax
+/// from mumps_pivtol/mumps_pivtolmax or 1e-6/0.1), with a MumpsMa57Session around the solve; a
+/// MUMPS error the session recorded is appended to backend_status.
+///
 /// Variable scales (VariableSet::scale, any ≠ 1) set `nlp_scaling_method user-scaling`: Ipopt
 /// works with x / scale, and the objective and each constraint row get Ipopt's gradient rule
 /// (scaled down so that the largest derivative with respect to the scaled variables at the

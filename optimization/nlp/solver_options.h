@@ -23,6 +23,17 @@ enum class HessianMode {
   kLimitedMemory,  // the back end's quasi-Newton approximation (Ipopt L-BFGS)
 };
 
+/// Ipopt's linear solver for its KKT systems; both are MUMPS 5.5 (sequential, AMD ordering by
+/// default), called differently.
+enum class IpoptLinearSolver {
+  /// Through Ipopt's MA57 interface onto MUMPS (optimization/linear_solver/mumps_ma57_adapter.h):
+  /// every column of a multi-column solve in one MUMPS call. Forward jump, same 80 iterations:
+  /// 12.7-14.7 s against 16.8-20.7 s (benchmarks/RESULTS.md, session 8).
+  kMumpsAllColumns,
+  /// Ipopt's own MUMPS interface: one MUMPS call per column.
+  kMumpsOneColumn,
+};
+
 /// Options common to the back ends. Back-end specific options are passed through by name
 /// (Ipopt option names for IpoptSolver; see NloptSolver for the names it knows); they override
 /// the common fields. An unknown or ill-typed name makes Solve throw std::invalid_argument.
@@ -44,6 +55,10 @@ struct SolverOptions {
   /// (phase_dt, 213 knots, alone on the 2-core VM) 178 CPU-s for a 105 s solve, against 103 CPU-s
   /// for 104 s on one thread; a second solve or test beside it got the spinning core back.
   bool single_threaded_blas = true;
+  /// Ipopt: how MUMPS is called. A pass-through `linear_solver` wins. With kMumpsAllColumns the
+  /// pass-through options mumps_pivot_order, mumps_scaling, mumps_permuting_scaling,
+  /// mumps_mem_percent, mumps_pivtol and mumps_pivtolmax keep their meaning.
+  IpoptLinearSolver linear_solver = IpoptLinearSolver::kMumpsAllColumns;
 
   std::map<std::string, std::string> string_options;
   std::map<std::string, int> int_options;

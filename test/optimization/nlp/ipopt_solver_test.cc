@@ -163,6 +163,43 @@ TEST(IpoptSolverTest, IterationCallbackSeesProgressAndCanStop) {
   EXPECT_EQ(result.x.size(), 4);
 }
 
+// MUMPS through the MA57 adapter (the default) and through Ipopt's own interface: one problem per
+// Hessian mode, the same optimum.
+TEST(IpoptSolverTest, BothWaysOfCallingMumpsAgree) {
+  for (HessianMode mode : {HessianMode::kExact, HessianMode::kLimitedMemory}) {
+    SolverResult results[2];
+    for (IpoptLinearSolver linear_solver :
+         {IpoptLinearSolver::kMumpsAllColumns, IpoptLinearSolver::kMumpsOneColumn}) {
+      Program program;
+      BuildRosenbrockDisk(program);
+      SolverOptions options = Quiet();
+      options.hessian = mode;
+      options.linear_solver = linear_solver;
+      results[static_cast<int>(linear_solver)] = IpoptSolver().Solve(program, options);
+    }
+    for (const SolverResult& r : results) {
+      ASSERT_TRUE(r.success) << r.backend_status;
+      EXPECT_NEAR(r.objective, testing::kRosenbrockDiskObjective, 1e-8);
+    }
+    EXPECT_LE((results[0].x - results[1].x).cwiseAbs().maxCoeff(), 1e-7);
+  }
+}
+
+// Ipopt's MA57 interface outside an IpoptSolver session (a pass-through linear_solver with the
+// adapter not set up): the adapter refuses, and the solve ends with an error status, no crash.
+TEST(IpoptSolverTest, Ma57WithoutSessionIsAnError) {
+  Program program;
+  BuildHs071(program);
+  SolverOptions options = Quiet();
+  options.linear_solver = IpoptLinearSolver::kMumpsOneColumn;
+  options.string_options["linear_solver"] = "ma57";
+  options.string_options["linear_system_scaling"] = "none";
+  const SolverResult result = IpoptSolver().Solve(program, options);
+  EXPECT_FALSE(result.success);
+  // Ipopt takes the failed factorization for a bad step and gives up in its restoration phase.
+  EXPECT_EQ(result.backend_status, "Ipopt: Restoration_Failed");
+}
+
 TEST(IpoptSolverTest, OptionsArePassedThrough) {
   Program program;
   BuildHs071(program);
