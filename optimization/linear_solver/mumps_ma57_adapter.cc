@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -12,13 +14,23 @@ namespace {
 
 constexpr int kUseCommWorld = -987654;  // MUMPS's sequential "communicator"
 constexpr int kMaxWorkspaceRetries = 10;
+constexpr int kMaxWorkspacePercent = 100000;
 
 // One MA57 "factor": a MUMPS instance with its own copy of the pattern (MUMPS reads irn/jcn at
 // every factorization).
 struct Instance {
   DMUMPS_STRUC_C mumps{};
   std::vector<int> irn, jcn;
-  bool analysed = false;
+  bool initialized = false, analysed = false;
+
+  Instance() = default;
+  Instance(const Instance&) = delete;
+  Instance& operator=(const Instance&) = delete;
+  ~Instance() {
+    if (!initialized) return;
+    mumps.job = -2;  // free MUMPS's memory
+    dmumps_c(&mumps);
+  }
 };
 
 std::atomic<long> next_session_serial{1};
@@ -30,7 +42,11 @@ struct MumpsMa57Session::State {
   long serial = 0;
   std::vector<std::unique_ptr<Instance>> instances;
   long factorizations = 0, solve_calls = 0, solved_columns = 0;
-  std::string last_error;
+  std::string first_error;
+
+  void Fail(const std::string& what) {
+    if (first_error.empty()) first_error = what;
+  }
 
   // Handle = (serial, index + 1) in two ints of KEEP or IFACT.
   void Store(int* where, int index) const {
@@ -41,7 +57,7 @@ struct MumpsMa57Session::State {
     const int index = where[1] - 1;
     if (where[0] != static_cast<int>(serial) || index < 0 ||
         index >= static_cast<int>(instances.size())) {
-      last_error = std::string(caller) + ": a factor handle from another session";
+      Fail(std::string(caller) + ": a factor handle from another session");
       return nullptr;
     }
     return instances[static_cast<size_t>(index)].get();
@@ -60,10 +76,6 @@ MumpsMa57Session::MumpsMa57Session(const MumpsMa57Settings& settings)
 }
 
 MumpsMa57Session::~MumpsMa57Session() {
-  for (auto& instance : state_->instances) {
-    instance->mumps.job = -2;  // free MUMPS's memory
-    dmumps_c(&instance->mumps);
-  }
   delete state_;
   current_state = previous_;
 }
@@ -71,7 +83,7 @@ MumpsMa57Session::~MumpsMa57Session() {
 long MumpsMa57Session::factorizations() const { return state_->factorizations; }
 long MumpsMa57Session::solve_calls() const { return state_->solve_calls; }
 long MumpsMa57Session::solved_columns() const { return state_->solved_columns; }
-const std::string& MumpsMa57Session::last_error() const { return state_->last_error; }
+const std::string& MumpsMa57Session::first_error() const { return state_->first_error; }
 
 namespace {
 
@@ -79,7 +91,18 @@ MumpsMa57Session::State* CurrentState() { return current_state; }
 
 void SetError(MumpsMa57Session::State* state, int* info, const std::string& what) {
   info[0] = -1;
-  if (state != nullptr) state->last_error = what;
+  if (state != nullptr) state->Fail(what);
+}
+
+// Runs an entry point's body; an exception (std::bad_alloc) must not cross Ipopt's Fortran-style
+// call, so it becomes INFO(1) = -1.
+template <class Body>
+void Guarded(int* info, const char* caller, Body body) {
+  try {
+    body();
+  } catch (const std::exception& e) {
+    SetError(current_state, info, std::string(caller) + ": " + e.what());
+  }
 }
 
 std::string MumpsError(const char* phase, const DMUMPS_STRUC_C& m) {
@@ -106,42 +129,46 @@ void ma57id_(double* cntl, int* icntl) {
 void ma57ad_(int* n, int* ne, const int* irn, const int* jcn, int* /*lkeep*/, int* keep,
              int* /*iwork*/, int* /*icntl*/, int* info, double* /*rinfo*/) {
   std::fill(info, info + 40, 0);
+  keep[0] = keep[1] = 0;
   MumpsMa57Session::State* state = caper::opt::CurrentState();
   if (state == nullptr) {
-    info[0] = -1;  // no session: nothing to own the instance
-    keep[0] = keep[1] = 0;
+    info[0] = -1;  // no session to own the instance
     return;
   }
-  auto instance = std::make_unique<Instance>();
-  instance->irn.assign(irn, irn + *ne);
-  instance->jcn.assign(jcn, jcn + *ne);
-  DMUMPS_STRUC_C& m = instance->mumps;
-  m.comm_fortran = caper::opt::kUseCommWorld;
-  m.par = 1;
-  m.sym = 2;  // general symmetric: LDLᵀ with pivoting, inertia in INFOG(12)
-  m.job = -1;
-  dmumps_c(&m);
-  if (m.info[0] < 0) {
-    caper::opt::SetError(state, info, caper::opt::MumpsError("initialization", m));
-    return;
-  }
-  const caper::opt::MumpsMa57Settings& s = state->settings;
-  m.icntl[0] = m.icntl[1] = m.icntl[2] = -1;  // no output
-  m.icntl[3] = 0;
-  m.icntl[5] = s.permuting_scaling;  // ICNTL(6)
-  m.icntl[6] = s.ordering;           // ICNTL(7)
-  m.icntl[7] = s.scaling;            // ICNTL(8)
-  m.icntl[9] = 0;                    // ICNTL(10): no iterative refinement (Ipopt refines)
-  m.icntl[12] = 1;                   // ICNTL(13): no ScaLAPACK root, so INFOG(12) is exact
-  m.icntl[13] = s.memory_percent;    // ICNTL(14)
-  m.n = *n;
-  m.nz = *ne;
-  m.irn = instance->irn.data();
-  m.jcn = instance->jcn.data();
-  state->instances.push_back(std::move(instance));
-  state->Store(keep, static_cast<int>(state->instances.size()) - 1);
-  info[8] = 1;  // INFO(9): LFACT
-  info[9] = 2;  // INFO(10): LIFACT, room for the handle
+  caper::opt::Guarded(info, "ma57ad", [&] {
+    auto owned = std::make_unique<Instance>();
+    Instance& instance = *owned;
+    instance.irn.assign(irn, irn + *ne);
+    instance.jcn.assign(jcn, jcn + *ne);
+    DMUMPS_STRUC_C& m = instance.mumps;
+    m.comm_fortran = caper::opt::kUseCommWorld;
+    m.par = 1;
+    m.sym = 2;  // general symmetric: LDLᵀ with pivoting, inertia in INFOG(12)
+    m.job = -1;
+    dmumps_c(&m);
+    if (m.info[0] < 0) {
+      caper::opt::SetError(state, info, caper::opt::MumpsError("initialization", m));
+      return;
+    }
+    instance.initialized = true;
+    const caper::opt::MumpsMa57Settings& s = state->settings;
+    m.icntl[0] = m.icntl[1] = m.icntl[2] = -1;  // no output
+    m.icntl[3] = 0;
+    m.icntl[5] = s.permuting_scaling;  // ICNTL(6)
+    m.icntl[6] = s.ordering;           // ICNTL(7)
+    m.icntl[7] = s.scaling;            // ICNTL(8)
+    m.icntl[9] = 0;                    // ICNTL(10): no iterative refinement (Ipopt refines)
+    m.icntl[12] = 1;                   // ICNTL(13): no ScaLAPACK root, so INFOG(12) is exact
+    m.icntl[13] = s.memory_percent;    // ICNTL(14)
+    m.n = *n;
+    m.nz = *ne;
+    m.irn = instance.irn.data();
+    m.jcn = instance.jcn.data();
+    state->instances.push_back(std::move(owned));
+    state->Store(keep, static_cast<int>(state->instances.size()) - 1);
+    info[8] = 1;  // INFO(9): LFACT
+    info[9] = 2;  // INFO(10): LIFACT, room for the handle
+  });
 }
 
 void ma57bd_(int* n, int* /*ne*/, double* a, double* /*fact*/, int* /*lfact*/, int* ifact,
@@ -195,19 +222,25 @@ void ma57cd_(int* /*job*/, int* n, double* /*fact*/, int* /*lfact*/, int* ifact,
   std::fill(info, info + 40, 0);
   MumpsMa57Session::State* state = caper::opt::CurrentState();
   Instance* instance = state == nullptr ? nullptr : state->Find(ifact, "ma57cd");
-  if (instance == nullptr || *lrhs < *n) {
-    info[0] = -1;
-    return;
-  }
+  // Ipopt does not look at a solve's INFO: a failure returns NaN, which its step checks reject.
+  const auto fail = [&](const std::string& what) {
+    caper::opt::SetError(state, info, what);
+    for (int c = 0; c < *nrhs; ++c) {
+      std::fill(rhs + static_cast<long>(c) * *lrhs, rhs + static_cast<long>(c) * *lrhs + *n,
+                std::numeric_limits<double>::quiet_NaN());
+    }
+  };
+  if (instance == nullptr) return fail("ma57cd: no factor (no session, or another session's)");
+  if (*lrhs < *n) return fail("ma57cd: LRHS below N");
   DMUMPS_STRUC_C& m = instance->mumps;
   m.rhs = rhs;
   m.nrhs = *nrhs;
   m.lrhs = *lrhs;
   m.job = 3;
   dmumps_c(&m);
+  if (m.info[0] < 0) return fail(caper::opt::MumpsError("solve", m));
   ++state->solve_calls;
   state->solved_columns += *nrhs;
-  if (m.info[0] < 0) caper::opt::SetError(state, info, caper::opt::MumpsError("solve", m));
 }
 
 void ma57ed_(int* /*n*/, int* /*ic*/, int* /*keep*/, double* /*fact*/, int* /*lfact*/,

@@ -25,18 +25,26 @@ namespace caper::opt {
 ///   KEEP(1..2); asks for LFACT = 1, LIFACT = 2. The analysis waits for the first values.
 /// - ma57bd_: numerical factorization with MUMPS CNTL(1) = CNTL(1). INFO(24) = negative
 ///   eigenvalues (MUMPS INFOG(12)); a singular matrix (MUMPS INFO(1) = -10) is MA57's warning
-///   INFO(1) = 4 (rank deficient), which Ipopt treats as singular. MUMPS asking for more
-///   workspace (-8, -9) is retried with ICNTL(14) doubled, up to 2^10 times the estimate.
+///   INFO(1) = 4 (rank deficient, INFO(25) the pivots MUMPS eliminated), which Ipopt treats as
+///   singular. MUMPS asking for more workspace (-8, -9) is retried with ICNTL(14) doubled (at
+///   most 10 times a factorization, and to at most 100 000 %).
 /// - ma57cd_: solves all NRHS columns (leading dimension LRHS) in one MUMPS call.
 /// - ma57ed_ is never needed (the sizes asked for always suffice) and reports an error.
-/// Any other MUMPS error, a call with no session, or a handle from another session sets
-/// INFO(1) = -1, and the session records what happened (last_error()); Ipopt then stops with an
-/// error status, which IpoptSolver reports with that text.
+/// Failures set INFO(1) = -1 and the session keeps the first one's text (first_error()): any
+/// other MUMPS error, a call with no session, a handle from another session. Ipopt treats a
+/// failed factorization as a bad step (it tries its restoration phase) and does not check a
+/// solve's INFO, so a failed solve returns NaN columns, and IpoptSolver reports any recorded
+/// error as a failed solve. No exception leaves an entry point.
 ///
-/// Instances live until their session ends (Ipopt has no call that frees MA57's state).
-/// Defaults: those of Ipopt's MUMPS interface, except the workspace: its 1000 % made every
-/// factorization map and fault in ten times the memory it used (0.8 s of system time in a 15 s
-/// forward-jump solve); too little is retried (above).
+/// Instances live until their session ends (Ipopt has no call that frees MA57's state); each
+/// start of Ipopt's restoration phase makes one more.
+///
+/// Not done: with a real HSL libhsl.so earlier on LD_LIBRARY_PATH, the loader takes that one
+/// for this, and caper's programs do not start (undefined symbol MumpsMa57Session).
+///
+/// Settings: by default those of Ipopt's MUMPS interface, except the workspace: its 1000 % made
+/// every factorization map and fault in ten times the memory it used (0.8 s of system time in a
+/// 15 s forward-jump solve); too little is retried (above).
 struct MumpsMa57Settings {
   int ordering = 7;           // MUMPS ICNTL(7): 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD, 5 METIS, 7 auto
   int scaling = 77;           // ICNTL(8): 77 automatic
@@ -45,7 +53,8 @@ struct MumpsMa57Settings {
 };
 
 /// The calling thread's scope for MA57 calls: instances made while it is the innermost session
-/// belong to it and are freed with it. Sessions nest (the previous one is current again after).
+/// belong to it and are freed with it. A scope object: sessions nest, end in reverse order on
+/// the thread that made them, and the previous one is current again after.
 class MumpsMa57Session {
  public:
   explicit MumpsMa57Session(const MumpsMa57Settings& settings = {});
@@ -57,8 +66,8 @@ class MumpsMa57Session {
   long factorizations() const;
   long solve_calls() const;
   long solved_columns() const;
-  /// Empty, or the last error, e.g. "MUMPS factorization: INFO(1) = -13, INFO(2) = 120".
-  const std::string& last_error() const;
+  /// Empty, or the first error, e.g. "MUMPS factorization: INFO(1) = -13, INFO(2) = 120".
+  const std::string& first_error() const;
 
   struct State;  // the instances and counters (mumps_ma57_adapter.cc)
 

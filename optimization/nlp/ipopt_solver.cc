@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <map>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -352,16 +351,25 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
     SetOption(*app, "warm_start_bound_push", 1e-9);
     SetOption(*app, "warm_start_mult_bound_push", 1e-9);
   }
-  // MUMPS through the MA57 adapter, whose instances live in this session. MC19, the loader's
-  // default system scaling, is not in the adapter (MUMPS scales for itself).
-  std::optional<MumpsMa57Session> mumps_session;
+  // MUMPS through the MA57 adapter, whose instances live in this session (also for a
+  // pass-through `linear_solver ma57`). MC19, the loader's default system scaling, is not in the
+  // adapter (MUMPS scales for itself).
+  MumpsMa57Session mumps_session(MumpsSettings(options));
   if (options.linear_solver == IpoptLinearSolver::kMumpsAllColumns &&
       options.string_options.count("linear_solver") == 0) {
-    mumps_session.emplace(MumpsSettings(options));
+    const double pivtol = OptionOr(options.double_options, "mumps_pivtol", 1e-6);
+    const double pivtolmax =
+        std::max(pivtol, OptionOr(options.double_options, "mumps_pivtolmax", 0.1));
+    if (!(pivtol > 0.0 && pivtolmax < 1.0)) {  // MA57's ranges are open
+      throw std::invalid_argument(
+          "IpoptSolver: mumps_pivtol and mumps_pivtolmax must be in (0, 1) with MUMPS through "
+          "MA57 (SolverOptions::linear_solver kMumpsAllColumns), got " +
+          std::to_string(pivtol) + " and " + std::to_string(pivtolmax));
+    }
     SetOption(*app, "linear_solver", std::string("ma57"));
     SetOption(*app, "linear_system_scaling", std::string("none"));
-    SetOption(*app, "ma57_pivtol", OptionOr(options.double_options, "mumps_pivtol", 1e-6));
-    SetOption(*app, "ma57_pivtolmax", OptionOr(options.double_options, "mumps_pivtolmax", 0.1));
+    SetOption(*app, "ma57_pivtol", pivtol);
+    SetOption(*app, "ma57_pivtolmax", pivtolmax);
   }
   for (const auto& [name, value] : options.string_options) SetOption(*app, name, value);
   for (const auto& [name, value] : options.int_options) SetOption(*app, name, value);
@@ -385,9 +393,9 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
 
   result.status = ToSolverStatus(status);
   result.backend_status = std::string("Ipopt: ") + IpoptStatusName(status);
-  if (mumps_session && !mumps_session->last_error().empty()) {
-    result.backend_status += " (" + mumps_session->last_error() + ")";
-  }
+  result.kkt_factorizations = mumps_session.factorizations();
+  result.kkt_solve_calls = mumps_session.solve_calls();
+  result.kkt_solved_columns = mumps_session.solved_columns();
   if (!finalized) {
     result.x = options.warm_start != nullptr ? options.warm_start->x : program.InitialValues();
   }
@@ -396,6 +404,10 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
   result.success =
       (result.status == SolverStatus::kSolved || result.status == SolverStatus::kAcceptable) &&
       result.max_constraint_violation <= options.constraint_tolerance;
+  if (!mumps_session.first_error().empty()) {  // Ipopt may have gone on past it: not a success
+    result.backend_status += " (" + mumps_session.first_error() + ")";
+    result.success = false;
+  }
   return result;
 }
 

@@ -14,9 +14,11 @@ namespace caper::opt {
 /// are applied last, so they win. The banner is suppressed (`sb yes`).
 ///
 /// The linear solver (SolverOptions::linear_solver): by default MUMPS through Ipopt's MA57
-/// interface (`linear_solver ma57`, `linear_system_scaling none`, ma57_pivtol/ma57_pivtolmax
-/// from mumps_pivtol/mumps_pivtolmax or 1e-6/0.1), with a MumpsMa57Session around the solve; a
-/// MUMPS error the session recorded is appended to backend_status.
+/// interface (`linear_solver ma57`, `linear_system_scaling none`, ma57_pivtol from mumps_pivtol
+/// or 1e-6, ma57_pivtolmax from mumps_pivtolmax or 0.1 but at least ma57_pivtol). A
+/// MumpsMa57Session is open around every solve; an error it recorded is appended to
+/// backend_status and makes the solve fail. (MA57's interface raises the pivot tolerance by
+/// pivtol^0.75 where Ipopt's MUMPS interface takes pivtol^0.5.)
 ///
 /// Variable scales (VariableSet::scale, any ≠ 1) set `nlp_scaling_method user-scaling`: Ipopt
 /// works with x / scale, and the objective and each constraint row get Ipopt's gradient rule
@@ -30,7 +32,8 @@ namespace caper::opt {
 class IpoptSolver final : public Solver {
  public:
   /// Throws std::invalid_argument on an option Ipopt rejects (naming it), a warm start whose
-  /// sizes differ from the program, or HessianMode::kExact for a program without Hessians.
+  /// sizes differ from the program, HessianMode::kExact for a program without Hessians, or
+  /// (through MA57) a mumps_pivtol or mumps_pivtolmax outside (0, 1).
   SolverResult Solve(Program& program, const SolverOptions& options) override;
 };
 

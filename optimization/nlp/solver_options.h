@@ -23,8 +23,9 @@ enum class HessianMode {
   kLimitedMemory,  // the back end's quasi-Newton approximation (Ipopt L-BFGS)
 };
 
-/// Ipopt's linear solver for its KKT systems; both are MUMPS 5.5 (sequential, AMD ordering by
-/// default), called differently.
+/// Ipopt's linear solver for its KKT systems; both are MUMPS 5.5 (sequential; the ordering is
+/// the pass-through mumps_pivot_order, automatic by default, AMD in the full-body options),
+/// called differently.
 enum class IpoptLinearSolver {
   /// Through Ipopt's MA57 interface onto MUMPS (optimization/linear_solver/mumps_ma57_adapter.h):
   /// every column of a multi-column solve in one MUMPS call. Forward jump, same 80 iterations:

@@ -39,6 +39,11 @@ struct SolverResult {
   Eigen::VectorXd constraint_multipliers;
   Eigen::VectorXd lower_bound_multipliers;
   Eigen::VectorXd upper_bound_multipliers;
+  /// Ipopt with MUMPS through the MA57 adapter: KKT factorizations, solve calls and the columns
+  /// they solved (several per call). Zero otherwise.
+  long kkt_factorizations = 0;
+  long kkt_solve_calls = 0;
+  long kkt_solved_columns = 0;
 };
 
 }  // namespace caper::opt

@@ -1,5 +1,8 @@
 #include "optimization/linear_solver/mumps_ma57_adapter.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -21,13 +24,13 @@ namespace {
 
 // A symmetric matrix as Ipopt hands it over: 1-based triplets of the lower triangle, with the
 // diagonal and every third off-diagonal entry split into two summands (duplicates add up).
-struct Triplets {
+struct Ma57Triplets {
   std::vector<int> irn, jcn;
   std::vector<double> a;
 };
 
-Triplets LowerTriplets(const Eigen::MatrixXd& m) {
-  Triplets t;
+Ma57Triplets Ma57LowerTriplets(const Eigen::MatrixXd& m) {
+  Ma57Triplets t;
   int count = 0;
   for (int j = 0; j < m.cols(); ++j) {
     for (int i = j; i < m.rows(); ++i) {
@@ -50,7 +53,7 @@ Triplets LowerTriplets(const Eigen::MatrixXd& m) {
 
 // [H Jᵀ; J 0] with H symmetric indefinite (8 x 8) and J 4 x 8 of full rank: 4 + (H's inertia
 // on J's null space) negative eigenvalues in general, counted below by an eigensolver.
-Eigen::MatrixXd Kkt(unsigned seed) {
+Eigen::MatrixXd Ma57TestKkt(unsigned seed) {
   std::srand(seed);
   const Eigen::MatrixXd r = Eigen::MatrixXd::Random(8, 8);
   const Eigen::MatrixXd h = 0.5 * (r + r.transpose());
@@ -62,13 +65,13 @@ Eigen::MatrixXd Kkt(unsigned seed) {
   return k;
 }
 
-int NegativeEigenvalues(const Eigen::MatrixXd& m) {
+int Ma57NegativeEigenvalues(const Eigen::MatrixXd& m) {
   const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues();
   return static_cast<int>((ev.array() < 0.0).count());
 }
 
 // The calling sequence of Ipopt's Ma57TSolverInterface.
-struct Ma57 {
+struct Ma57Caller {
   int n = 0, ne = 0, lkeep = 0;
   double cntl[5];
   int icntl[20];
@@ -77,7 +80,7 @@ struct Ma57 {
   std::vector<int> keep, iwork, ifact;
   std::vector<double> fact;
 
-  void Analyse(const Triplets& t, int dim) {
+  void Analyse(const Ma57Triplets& t, int dim) {
     n = dim;
     ne = static_cast<int>(t.a.size());
     lkeep = 5 * n + ne + std::max(n, ne) + 42;
@@ -106,14 +109,14 @@ struct Ma57 {
 
 TEST(MumpsMa57AdapterTest, FactorsAndSolvesManyColumnsInOneCall) {
   for (unsigned seed : {1u, 2u, 3u}) {
-    const Eigen::MatrixXd k = Kkt(seed);
+    const Eigen::MatrixXd k = Ma57TestKkt(seed);
     MumpsMa57Session session;
-    Ma57 ma57;
-    ma57.Analyse(LowerTriplets(k), 12);
+    Ma57Caller ma57;
+    ma57.Analyse(Ma57LowerTriplets(k), 12);
     ASSERT_EQ(ma57.info[0], 0);
-    ma57.Factor(LowerTriplets(k).a);
-    ASSERT_EQ(ma57.info[0], 0) << session.last_error();
-    EXPECT_EQ(ma57.info[23], NegativeEigenvalues(k)) << "seed " << seed;
+    ma57.Factor(Ma57LowerTriplets(k).a);
+    ASSERT_EQ(ma57.info[0], 0) << session.first_error();
+    EXPECT_EQ(ma57.info[23], Ma57NegativeEigenvalues(k)) << "seed " << seed;
 
     // Three columns, leading dimension 14 (two rows of padding, which must stay untouched).
     const Eigen::MatrixXd b = Eigen::MatrixXd::Random(12, 3);
@@ -127,21 +130,21 @@ TEST(MumpsMa57AdapterTest, FactorsAndSolvesManyColumnsInOneCall) {
     EXPECT_EQ(session.factorizations(), 1);
     EXPECT_EQ(session.solve_calls(), 1);
     EXPECT_EQ(session.solved_columns(), 3);
-    EXPECT_TRUE(session.last_error().empty());
+    EXPECT_TRUE(session.first_error().empty());
   }
 }
 
 TEST(MumpsMa57AdapterTest, RefactorsWithNewValuesOnTheSamePattern) {
-  const Eigen::MatrixXd k1 = Kkt(4);
+  const Eigen::MatrixXd k1 = Ma57TestKkt(4);
   Eigen::MatrixXd k2 = k1;
   k2.topLeftCorner(8, 8) += 3.0 * Eigen::MatrixXd::Identity(8, 8);  // another inertia, too
   MumpsMa57Session session;
-  Ma57 ma57;
-  ma57.Analyse(LowerTriplets(k1), 12);
-  ma57.Factor(LowerTriplets(k1).a);
-  ma57.Factor(LowerTriplets(k2).a);
+  Ma57Caller ma57;
+  ma57.Analyse(Ma57LowerTriplets(k1), 12);
+  ma57.Factor(Ma57LowerTriplets(k1).a);
+  ma57.Factor(Ma57LowerTriplets(k2).a);
   ASSERT_EQ(ma57.info[0], 0);
-  EXPECT_EQ(ma57.info[23], NegativeEigenvalues(k2));
+  EXPECT_EQ(ma57.info[23], Ma57NegativeEigenvalues(k2));
   Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(12, -1.0, 2.0);
   const Eigen::VectorXd x = k2.fullPivLu().solve(rhs);
   ma57.Solve(rhs.data(), 1, 12);
@@ -150,62 +153,68 @@ TEST(MumpsMa57AdapterTest, RefactorsWithNewValuesOnTheSamePattern) {
 }
 
 TEST(MumpsMa57AdapterTest, SingularMatrixIsRankDeficient) {
-  Eigen::MatrixXd k = Kkt(5);
+  Eigen::MatrixXd k = Ma57TestKkt(5);
   k.row(11).setZero();  // a constraint row of zeros
   k.col(11).setZero();
   Eigen::MatrixXd pattern = k;
   pattern(11, 11) = 1.0;  // keep the diagonal entry in the pattern, with value 0 below
-  Triplets t = LowerTriplets(pattern);
+  Ma57Triplets t = Ma57LowerTriplets(pattern);
   for (size_t e = 0; e < t.a.size(); ++e) {
     if (t.irn[e] == 12 && t.jcn[e] == 12) t.a[e] = 0.0;
   }
   MumpsMa57Session session;
-  Ma57 ma57;
+  Ma57Caller ma57;
   ma57.Analyse(t, 12);
   ma57.Factor(t.a);
   EXPECT_EQ(ma57.info[0], 4);  // MA57's "rank deficient", which Ipopt treats as singular
-  EXPECT_LT(ma57.info[24], 12);
+  EXPECT_GE(ma57.info[24], 0);
+  EXPECT_LT(ma57.info[24], 12);  // the rank: the pivots MUMPS eliminated before the zero one
+  EXPECT_TRUE(session.first_error().empty());
 }
 
 TEST(MumpsMa57AdapterTest, CallsWithoutSessionFailWithoutCrashing) {
-  const Eigen::MatrixXd k = Kkt(6);
-  Ma57 ma57;
-  ma57.Analyse(LowerTriplets(k), 12);
+  const Eigen::MatrixXd k = Ma57TestKkt(6);
+  Ma57Caller ma57;
+  ma57.Analyse(Ma57LowerTriplets(k), 12);
   EXPECT_EQ(ma57.info[0], -1);
-  ma57.Factor(LowerTriplets(k).a);
+  ma57.Factor(Ma57LowerTriplets(k).a);
   EXPECT_EQ(ma57.info[0], -1);
   Eigen::VectorXd rhs = Eigen::VectorXd::Ones(12);
   ma57.Solve(rhs.data(), 1, 12);
   EXPECT_EQ(ma57.info[0], -1);
-  EXPECT_TRUE((rhs.array() == 1.0).all());
+  EXPECT_TRUE(rhs.array().isNaN().all());  // Ipopt does not read a solve's INFO
 }
 
 TEST(MumpsMa57AdapterTest, HandleFromAnEndedSessionIsRejected) {
-  const Eigen::MatrixXd k = Kkt(7);
-  Ma57 ma57;
+  const Eigen::MatrixXd k = Ma57TestKkt(7);
+  Ma57Caller ma57;
   {
     MumpsMa57Session first;
-    ma57.Analyse(LowerTriplets(k), 12);
+    ma57.Analyse(Ma57LowerTriplets(k), 12);
     ASSERT_EQ(ma57.info[0], 0);
   }
   MumpsMa57Session second;
-  ma57.Factor(LowerTriplets(k).a);
+  ma57.Factor(Ma57LowerTriplets(k).a);
   EXPECT_EQ(ma57.info[0], -1);
-  EXPECT_EQ(second.last_error(), "ma57bd: a factor handle from another session");
+  EXPECT_EQ(second.first_error(), "ma57bd: a factor handle from another session");
+  Eigen::VectorXd rhs = Eigen::VectorXd::Ones(12);
+  ma57.Solve(rhs.data(), 1, 12);  // a second failure: the first one's text stays
+  EXPECT_TRUE(rhs.array().isNaN().all());
+  EXPECT_EQ(second.first_error(), "ma57bd: a factor handle from another session");
 }
 
 TEST(MumpsMa57AdapterTest, SessionsNest) {
-  const Eigen::MatrixXd k = Kkt(8);
+  const Eigen::MatrixXd k = Ma57TestKkt(8);
   MumpsMa57Session outer;
-  Ma57 ma57;
-  ma57.Analyse(LowerTriplets(k), 12);
+  Ma57Caller ma57;
+  ma57.Analyse(Ma57LowerTriplets(k), 12);
   {
     MumpsMa57Session inner;
-    ma57.Factor(LowerTriplets(k).a);  // the outer session's handle, inner session current
+    ma57.Factor(Ma57LowerTriplets(k).a);  // the outer session's handle, inner session current
     EXPECT_EQ(ma57.info[0], -1);
   }
-  ma57.Factor(LowerTriplets(k).a);  // outer current again
-  EXPECT_EQ(ma57.info[0], 0) << outer.last_error();
+  ma57.Factor(Ma57LowerTriplets(k).a);  // outer current again
+  EXPECT_EQ(ma57.info[0], 0) << outer.first_error();
   EXPECT_EQ(outer.factorizations(), 1);
 }
 

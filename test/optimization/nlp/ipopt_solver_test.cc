@@ -164,7 +164,8 @@ TEST(IpoptSolverTest, IterationCallbackSeesProgressAndCanStop) {
 }
 
 // MUMPS through the MA57 adapter (the default) and through Ipopt's own interface: one problem per
-// Hessian mode, the same optimum.
+// Hessian mode, the same optimum; only the adapter counts its calls, and with L-BFGS it solves
+// several columns a call (the low-rank update's).
 TEST(IpoptSolverTest, BothWaysOfCallingMumpsAgree) {
   for (HessianMode mode : {HessianMode::kExact, HessianMode::kLimitedMemory}) {
     SolverResult results[2];
@@ -182,12 +183,18 @@ TEST(IpoptSolverTest, BothWaysOfCallingMumpsAgree) {
       EXPECT_NEAR(r.objective, testing::kRosenbrockDiskObjective, 1e-8);
     }
     EXPECT_LE((results[0].x - results[1].x).cwiseAbs().maxCoeff(), 1e-7);
+    EXPECT_GE(results[0].kkt_factorizations, results[0].iterations);
+    EXPECT_GE(results[0].kkt_solve_calls, results[0].kkt_factorizations);
+    if (mode == HessianMode::kLimitedMemory) {
+      EXPECT_GT(results[0].kkt_solved_columns, results[0].kkt_solve_calls);
+    }
+    EXPECT_EQ(results[1].kkt_factorizations, 0);
+    EXPECT_EQ(results[1].kkt_solve_calls, 0);
   }
 }
 
-// Ipopt's MA57 interface outside an IpoptSolver session (a pass-through linear_solver with the
-// adapter not set up): the adapter refuses, and the solve ends with an error status, no crash.
-TEST(IpoptSolverTest, Ma57WithoutSessionIsAnError) {
+// A pass-through `linear_solver ma57` goes through the adapter too (its session is always open).
+TEST(IpoptSolverTest, PassThroughMa57UsesTheAdapter) {
   Program program;
   BuildHs071(program);
   SolverOptions options = Quiet();
@@ -195,9 +202,26 @@ TEST(IpoptSolverTest, Ma57WithoutSessionIsAnError) {
   options.string_options["linear_solver"] = "ma57";
   options.string_options["linear_system_scaling"] = "none";
   const SolverResult result = IpoptSolver().Solve(program, options);
-  EXPECT_FALSE(result.success);
-  // Ipopt takes the failed factorization for a bad step and gives up in its restoration phase.
-  EXPECT_EQ(result.backend_status, "Ipopt: Restoration_Failed");
+  ExpectHs071(result);
+  EXPECT_GT(result.kkt_factorizations, 0);
+}
+
+TEST(IpoptSolverTest, PivotToleranceOutsideMa57sRangeThrows) {
+  Program program;
+  BuildHs071(program);
+  SolverOptions options = Quiet();
+  options.double_options["mumps_pivtol"] = 0.0;
+  try {
+    IpoptSolver().Solve(program, options);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "IpoptSolver: mumps_pivtol and mumps_pivtolmax must be in (0, 1) with MUMPS "
+                 "through MA57 (SolverOptions::linear_solver kMumpsAllColumns), got 0.000000 "
+                 "and 0.100000");
+  }
+  options.double_options["mumps_pivtol"] = 0.5;  // above the default maximum: raises it
+  ExpectHs071(IpoptSolver().Solve(program, options));
 }
 
 TEST(IpoptSolverTest, OptionsArePassedThrough) {
