@@ -13,9 +13,11 @@ add_dependencies(models_tests caper)
 target_compile_definitions(models_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
 target_link_libraries(models_tests PRIVATE nlohmann_json::nlohmann_json)
 # `caper plan` and `caper tasks` likewise (test/optimization/srb_timing/plan_cli_test.cc).
-add_dependencies(optimization_tests caper)
-target_compile_definitions(optimization_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
-target_link_libraries(optimization_tests PRIVATE nlohmann_json::nlohmann_json)
+foreach(target optimization_tests optimization_tests_slow)
+  add_dependencies(${target} caper)
+  target_compile_definitions(${target} PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
+  target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
+endforeach()
 caper_add_tests(systems_tests DIRS systems/controllers systems/planners systems/plant
                 systems/pipeline
                 DEPS caper_systems)
