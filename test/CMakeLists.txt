@@ -5,14 +5,14 @@ caper_add_tests(framework_tests DIRS framework/core framework/primitives framewo
 caper_add_tests(models_tests DIRS models/multibody models/srb models/contact models/a1
                 DEPS caper_models caper_framework)
 caper_add_tests(optimization_tests DIRS optimization/nlp optimization/linear_solver optimization/qp
-                optimization/srb_timing
-                optimization/full_body optimization/jump_task optimization/plan_io
+                optimization/srb_timing optimization/full_body optimization/jump_task
+                optimization/plan_io
                 DEPS caper_optimization)
 # The caper CLI's model command is tested by running the built binary.
 add_dependencies(models_tests caper)
 target_compile_definitions(models_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
 target_link_libraries(models_tests PRIVATE nlohmann_json::nlohmann_json)
-# `caper plan` and `caper tasks` likewise (test/optimization/srb_timing/plan_cli_test.cc).
+# `caper plan` and `caper tasks` likewise (test/optimization/srb_timing/plan_cli*_test.cc).
 foreach(target optimization_tests optimization_tests_slow)
   add_dependencies(${target} caper)
   target_compile_definitions(${target} PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")

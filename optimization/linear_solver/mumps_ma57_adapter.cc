@@ -87,8 +87,6 @@ const std::string& MumpsMa57Session::first_error() const { return state_->first_
 
 namespace {
 
-MumpsMa57Session::State* CurrentState() { return current_state; }
-
 void SetError(MumpsMa57Session::State* state, int* info, const std::string& what) {
   info[0] = -1;
   if (state != nullptr) state->Fail(what);
@@ -130,7 +128,7 @@ void ma57ad_(int* n, int* ne, const int* irn, const int* jcn, int* /*lkeep*/, in
              int* /*iwork*/, int* /*icntl*/, int* info, double* /*rinfo*/) {
   std::fill(info, info + 40, 0);
   keep[0] = keep[1] = 0;
-  MumpsMa57Session::State* state = caper::opt::CurrentState();
+  MumpsMa57Session::State* state = caper::opt::current_state;
   if (state == nullptr) {
     info[0] = -1;  // no session to own the instance
     return;
@@ -175,7 +173,7 @@ void ma57bd_(int* n, int* /*ne*/, double* a, double* /*fact*/, int* /*lfact*/, i
              int* /*lifact*/, int* /*lkeep*/, int* keep, int* /*iwork*/, int* /*icntl*/,
              double* cntl, int* info, double* /*rinfo*/) {
   std::fill(info, info + 40, 0);
-  MumpsMa57Session::State* state = caper::opt::CurrentState();
+  MumpsMa57Session::State* state = caper::opt::current_state;
   Instance* instance = state == nullptr ? nullptr : state->Find(keep, "ma57bd");
   if (instance == nullptr) {
     info[0] = -1;
@@ -198,20 +196,22 @@ void ma57bd_(int* n, int* /*ne*/, double* a, double* /*fact*/, int* /*lfact*/, i
   m.job = 2;
   dmumps_c(&m);
   for (int retry = 0;
-       (m.info[0] == -8 || m.info[0] == -9) && retry < caper::opt::kMaxWorkspaceRetries; ++retry) {
-    m.icntl[13] = 2 * std::max(m.icntl[13], 10);
+       (m.info[0] == -8 || m.info[0] == -9) && retry < caper::opt::kMaxWorkspaceRetries &&
+       m.icntl[13] < caper::opt::kMaxWorkspacePercent;
+       ++retry) {
+    m.icntl[13] = std::min(2 * std::max(m.icntl[13], 10), caper::opt::kMaxWorkspacePercent);
     dmumps_c(&m);
   }
-  ++state->factorizations;
-  if (m.info[0] == -10) {  // numerically singular
+  if (m.info[0] == -10) {  // numerically singular: INFO(2) pivots were eliminated
     info[0] = 4;
-    info[24] = *n - 1;  // INFO(25): rank (below n; MUMPS does not count it here)
+    info[24] = std::min(m.info[1], *n - 1);  // INFO(25): the rank
     return;
   }
   if (m.info[0] < 0) {
     caper::opt::SetError(state, info, caper::opt::MumpsError("factorization", m));
     return;
   }
+  ++state->factorizations;
   info[23] = m.infog[11];  // INFO(24): negative eigenvalues
   info[24] = *n;           // INFO(25): rank
 }
@@ -220,7 +220,7 @@ void ma57cd_(int* /*job*/, int* n, double* /*fact*/, int* /*lfact*/, int* ifact,
              int* nrhs, double* rhs, int* lrhs, double* /*work*/, int* /*lwork*/, int* /*iwork*/,
              int* /*icntl*/, int* info) {
   std::fill(info, info + 40, 0);
-  MumpsMa57Session::State* state = caper::opt::CurrentState();
+  MumpsMa57Session::State* state = caper::opt::current_state;
   Instance* instance = state == nullptr ? nullptr : state->Find(ifact, "ma57cd");
   // Ipopt does not look at a solve's INFO: a failure returns NaN, which its step checks reject.
   const auto fail = [&](const std::string& what) {

@@ -62,7 +62,7 @@ class MumpsMa57Session {
   MumpsMa57Session(const MumpsMa57Session&) = delete;
   MumpsMa57Session& operator=(const MumpsMa57Session&) = delete;
 
-  /// Factorizations and solve calls (and columns solved) so far, over all instances.
+  /// Completed factorizations and solve calls (and columns solved) so far, over all instances.
   long factorizations() const;
   long solve_calls() const;
   long solved_columns() const;

@@ -154,13 +154,17 @@ TEST(MumpsMa57AdapterTest, RefactorsWithNewValuesOnTheSamePattern) {
 
 TEST(MumpsMa57AdapterTest, SingularMatrixIsRankDeficient) {
   Eigen::MatrixXd k = Ma57TestKkt(5);
-  k.row(11).setZero();  // a constraint row of zeros
-  k.col(11).setZero();
   Eigen::MatrixXd pattern = k;
-  pattern(11, 11) = 1.0;  // keep the diagonal entry in the pattern, with value 0 below
+  for (int r : {10, 11}) {  // two constraint rows of zeros: rank 10
+    k.row(r).setZero();
+    k.col(r).setZero();
+    pattern.row(r).setZero();
+    pattern.col(r).setZero();
+    pattern(r, r) = 1.0;  // keep the diagonal entry in the pattern, with value 0 below
+  }
   Ma57Triplets t = Ma57LowerTriplets(pattern);
   for (size_t e = 0; e < t.a.size(); ++e) {
-    if (t.irn[e] == 12 && t.jcn[e] == 12) t.a[e] = 0.0;
+    if (t.irn[e] == t.jcn[e] && t.irn[e] > 10) t.a[e] = 0.0;
   }
   MumpsMa57Session session;
   Ma57Caller ma57;
@@ -168,7 +172,8 @@ TEST(MumpsMa57AdapterTest, SingularMatrixIsRankDeficient) {
   ma57.Factor(t.a);
   EXPECT_EQ(ma57.info[0], 4);  // MA57's "rank deficient", which Ipopt treats as singular
   EXPECT_GE(ma57.info[24], 0);
-  EXPECT_LT(ma57.info[24], 12);  // the rank: the pivots MUMPS eliminated before the zero one
+  EXPECT_LE(ma57.info[24], 10);  // the rank bounds the pivots MUMPS eliminated before stopping
+  EXPECT_EQ(session.factorizations(), 0);  // only completed factorizations count
   EXPECT_TRUE(session.first_error().empty());
 }
 

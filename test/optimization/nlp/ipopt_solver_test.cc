@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "optimization/nlp/derivative_checker.h"
@@ -211,15 +212,11 @@ TEST(IpoptSolverTest, PivotToleranceOutsideMa57sRangeThrows) {
   BuildHs071(program);
   SolverOptions options = Quiet();
   options.double_options["mumps_pivtol"] = 0.0;
-  try {
-    IpoptSolver().Solve(program, options);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "IpoptSolver: mumps_pivtol and mumps_pivtolmax must be in (0, 1) with MUMPS "
-                 "through MA57 (SolverOptions::linear_solver kMumpsAllColumns), got 0.000000 "
-                 "and 0.100000");
-  }
+  EXPECT_THAT([&] { IpoptSolver().Solve(program, options); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::StrEq(
+                  "IpoptSolver: mumps_pivtol and mumps_pivtolmax must be in (0, 1) with MUMPS "
+                  "through MA57 (SolverOptions::linear_solver kMumpsAllColumns), got 0.000000 "
+                  "and 0.100000")));
   options.double_options["mumps_pivtol"] = 0.5;  // above the default maximum: raises it
   ExpectHs071(IpoptSolver().Solve(program, options));
 }
