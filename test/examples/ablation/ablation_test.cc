@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -58,15 +59,21 @@ TEST(AblationTest, FixedTimingsAndSaturationMeasure) {
 }
 
 // The paper's Fig. 4/5 comparison on the hop: optimal timings, a long manual flight (the task's
-// upper bound, 300 ms) and a flight too short for the legs (30 ms). Each full-body solve is capped
-// at 45 s of CPU (Ipopt's max_cpu_time) so that the default run stays short: a capped solve is
-// reported with its status like any failure, and its last iterate's torques are still measured.
+// upper bound, 300 ms) and a flight too short for the legs (30 ms). Full-body solves are capped
+// (Ipopt's max_cpu_time) so that the default run stays short: a capped solve is reported with its
+// status like any failure, and its last iterate's torques are still measured. The too-short
+// flight's solve is capped at 10 s: Ipopt needs about 44 s (2-core Xeon) to call it infeasible,
+// and this test asserts only that the row failed and names the stage.
 TEST(AblationTest, TimingManualAgainstOptimal) {
   const opt::JumpTask hop = Hop();
   AblationOptions options;
   options.simulation.pipeline.full_body.full_body.solver.max_wall_time_s = 45.0;
-  const std::vector<TimingRow> rows = TimingAblation(
-      hop, {{"optimal", {}}, {"manual long", {0.4, 0.3}}, {"too short", {0.4, 0.03}}}, options);
+  std::vector<TimingRow> rows =
+      TimingAblation(hop, {{"optimal", {}}, {"manual long", {0.4, 0.3}}}, options);
+  options.simulation.pipeline.full_body.full_body.solver.max_wall_time_s = 10.0;
+  for (TimingRow& row : TimingAblation(hop, {{"too short", {0.4, 0.03}}}, options)) {
+    rows.push_back(std::move(row));
+  }
   ASSERT_EQ(rows.size(), 3u);
   const TimingRow &optimal = rows[0], &manual = rows[1], &too_short = rows[2];
 
