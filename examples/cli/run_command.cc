@@ -165,11 +165,12 @@ CLI::Validator KnotStepValidator() {
       [](const std::string& text) -> std::string {
         double dt = -1.0;
         if (!CLI::detail::lexical_cast(text, dt) || !(dt == 0.0 || opt::IsFullBodyKnotStep(dt))) {
-          return "Value " + text + " is neither 0 (the task's steps) nor in [0.002, 0.05] s";
+          return "Value " + text + " is neither 0 (the task's steps) nor in " +
+                 opt::FullBodyKnotStepRange();
         }
         return "";
       },
-      "0 OR [0.002, 0.05]");
+      "0 OR " + opt::FullBodyKnotStepRange());
 }
 
 void AddRunCommand(CLI::App& app) {

@@ -141,7 +141,8 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
     return JumpTaskProblem{"full_body.min_normal_force", "must be >= 0"};
   }
   if (!IsFullBodyKnotStep(fb.dt)) {
-    return JumpTaskProblem{"full_body.dt", "must be in [0.002, 0.05] s, got " + Num(fb.dt)};
+    return JumpTaskProblem{"full_body.dt",
+                           "must be in " + FullBodyKnotStepRange() + ", got " + Num(fb.dt)};
   }
   std::set<std::string> stepped;
   for (const auto& [phase, step] : fb.phase_dt) {
@@ -151,7 +152,7 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
     if (!known) return JumpTaskProblem{key, "no schedule phase is named '" + phase + "'"};
     if (!stepped.insert(phase).second) return JumpTaskProblem{key, "given twice"};
     if (!IsFullBodyKnotStep(step)) {
-      return JumpTaskProblem{key, "must be in [0.002, 0.05] s, got " + Num(step)};
+      return JumpTaskProblem{key, "must be in " + FullBodyKnotStepRange() + ", got " + Num(step)};
     }
   }
   // The plan is written at the smallest step; the others must put their knots on its grid.
@@ -259,6 +260,10 @@ std::optional<JumpTaskProblem> CheckGeometry(const JumpTask& task) {
 }
 
 }  // namespace
+
+std::string FullBodyKnotStepRange() {
+  return "[" + Num(kMinFullBodyKnotStep) + ", " + Num(kMaxFullBodyKnotStep) + "] s";
+}
 
 int SurfaceIndexAt(const JumpTask& task, double x, double y) {
   int best = -1;

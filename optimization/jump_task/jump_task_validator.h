@@ -22,8 +22,14 @@ struct JumpTaskProblem {
 /// the surface under the start COM and the landing feet over the surface under the target COM.
 std::optional<JumpTaskProblem> FindJumpTaskProblem(const JumpTask& task);
 
-/// A full-body knot step a task may ask for (full_body.dt, phase_dt): in [0.002, 0.05] s.
-inline bool IsFullBodyKnotStep(double step) { return step >= 0.002 && step <= 0.05; }
+/// The full-body knot steps a task may ask for (full_body.dt, phase_dt), in s.
+inline constexpr double kMinFullBodyKnotStep = 0.002;
+inline constexpr double kMaxFullBodyKnotStep = 0.05;
+inline bool IsFullBodyKnotStep(double step) {
+  return step >= kMinFullBodyKnotStep && step <= kMaxFullBodyKnotStep;
+}
+/// That range as error messages write it: "[0.002, 0.05] s".
+std::string FullBodyKnotStepRange();
 
 /// The full-body knot step of each schedule phase: full_body.phase_dt where it names the phase,
 /// full_body.dt elsewhere.

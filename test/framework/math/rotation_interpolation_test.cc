@@ -9,15 +9,15 @@
 #include <Eigen/Geometry>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "test/framework/math/angle_axis.h"
+
 namespace caper::math {
 namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-Matrix3d AngleAxis(double angle, const Vector3d& axis) {
-  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
-}
+using testing::AngleAxis;
 
 TEST(RotationInterpolationTest, GeodesicHitsBothEndsAndSplitsTheAngle) {
   const Matrix3d R0 = AngleAxis(0.7, Vector3d(1, 2, 3));

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "framework/math/smoothstep.h"
+#include "test/framework/math/angle_axis.h"
 #include "test/framework/math/random_unit.h"
 
 namespace caper::math {
@@ -18,12 +19,8 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
+using testing::AngleAxis;
 using testing::RandomUnit;
-
-// Rotation built independently of the code under test.
-Matrix3d AngleAxis(double angle, const Vector3d& axis) {
-  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-}
 
 // Angles over the whole range, including the branch points of Exp (1e-3), of Log (tan = 1e-3 and
 // ~134 deg) and the ends 0 and pi.
