@@ -141,6 +141,11 @@ function(caper_add_tests name)
     target_link_libraries(${exe} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock)
     target_compile_definitions(${exe} PRIVATE CAPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     caper_set_warnings(${exe})
+    # Test code compiles at -O1 in Release: what is tested is the libraries' code, compiled -O3
+    # and linked in (templates a test unit instantiates itself may run at -O1 there; the CLI and
+    # the benchmarks stay -O3). The 377 default tests run as fast either way (99-109 s against
+    # 103-110 s), and a cold build spends 446 instead of 636 compiler-s on them (RESULTS.md).
+    target_compile_options(${exe} PRIVATE $<$<CONFIG:Release>:-O1>)
     caper_compile_in_batches(${exe})
     gtest_discover_tests(${exe} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
   endforeach()

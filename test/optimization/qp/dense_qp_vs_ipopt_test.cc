@@ -18,7 +18,10 @@ SolverOptions QpOptions() {
   // Exact bounds, and no early stop at Ipopt's loose "acceptable" level.
   options.double_options["bound_relax_factor"] = 0.0;
   options.double_options["acceptable_tol"] = 1e-11;
-  options.string_options["mehrotra_algorithm"] = "yes";
+  // Not Mehrotra's predictor-corrector: on the AMD EPYC VM it took trial 25 (degenerate) to 269
+  // iterations and a "solved" point 2.4e-4 from the optimum, after a roundoff-level difference
+  // in the KKT solves (MUMPS through the MA57 interface; 13 iterations through Ipopt's own).
+  // The monotone default solves all 50 on both paths in at most 19 iterations.
   options.string_options["jac_c_constant"] = "yes";
   options.string_options["jac_d_constant"] = "yes";
   options.string_options["hessian_constant"] = "yes";
@@ -64,7 +67,7 @@ TEST(DenseQpVsIpoptTest, InfeasibleQpReportedByBoth) {
   EXPECT_EQ(solver.Solve(qp, solution), QpStatus::kInfeasible);
   Program program;
   testing::BuildQpProgram(qp, program);
-  // Mehrotra's predictor-corrector does not detect infeasibility: Ipopt's defaults do.
+  // Ipopt's defaults: its restoration phase reports the infeasibility.
   SolverOptions options;
   options.max_iterations = 500;
   const SolverResult ipopt = IpoptSolver().Solve(program, options);
