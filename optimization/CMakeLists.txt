@@ -17,3 +17,4 @@ caper_add_library(caper_optimization DIRS nlp qp srb_timing full_body jump_task 
 # The loader finds the shipped task files (examples/tasks) in the source tree.
 target_compile_definitions(caper_optimization PRIVATE
                            CAPER_TASKS_DIR="${PROJECT_SOURCE_DIR}/examples/tasks")
+target_link_libraries(caper_optimization PRIVATE Threads::Threads)  # nlp/thread_team.h

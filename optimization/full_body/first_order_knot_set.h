@@ -20,12 +20,18 @@ namespace caper::opt {
 /// PartialHessianKnotSet instead). An affine functor (the friction pyramid, the voltage band) is
 /// declared so: its Hessian is exactly zero (HasHessian, with an empty pattern), which lets a
 /// program with it have an exact Hessian; the derivative checker verifies the claim.
+/// A functor that knows its Jacobian in closed form gives it as a const
+/// `ValueAndJacobian(int knot, const Input&, Output&, Jacobian&)` in double (the types of
+/// AutoDiffFunction), which is then called instead of AutoDiff.
 template <class Functor>
 class FirstOrderKnotSet final : public ConstraintSet {
  public:
   static constexpr int kIn = Functor::kInputSize;
   static constexpr int kOut = Functor::kOutputSize;
   using Function = AutoDiffFunction<Functor, kIn, kOut>;
+  static constexpr bool kAnalyticJacobian =
+      requires(const Functor& f, typename Function::Input x, typename Function::Output y,
+               typename Function::Jacobian jacobian) { f.ValueAndJacobian(0, x, y, jacobian); };
 
   /// Throws std::invalid_argument if knot_inputs does not have kIn rows.
   FirstOrderKnotSet(std::string name, std::vector<std::string> variable_sets,
@@ -67,7 +73,11 @@ class FirstOrderKnotSet final : public ConstraintSet {
     Eigen::Index v = 0;
     for (int k = 0; k < num_knots(); ++k) {
       Gather(x_local, k);
-      function_.ValueAndJacobian(k, input_, output_, *jacobian_);
+      if constexpr (kAnalyticJacobian) {
+        function_.functor().ValueAndJacobian(k, input_, output_, *jacobian_);
+      } else {
+        function_.ValueAndJacobian(k, input_, output_, *jacobian_);
+      }
       for (int r = 0; r < kOut; ++r) {
         for (int c = 0; c < kIn; ++c) values[v++] = (*jacobian_)(r, c);
       }

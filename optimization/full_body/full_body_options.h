@@ -83,6 +83,9 @@ struct FullBodyOptions {
     s.double_options["acceptable_compl_inf_tol"] = 1e-6;
     s.double_options["acceptable_obj_change_tol"] = 1e-7;
     s.int_options["acceptable_iter"] = 5;
+    // The blocks on every core (Program::SetEvaluationThreads): barrel roll on the 2-core AMD
+    // EPYC VM, interleaved, 1.7-1.8 -> 1.1-1.2 s of derivatives and 7.6-8.0 -> 7.2 s of solve.
+    s.evaluation_threads = 0;
     return s;
   }();
   FullBodyVariableScales variable_scales;

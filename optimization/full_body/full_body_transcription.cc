@@ -26,8 +26,6 @@
 #include "optimization/full_body/knot_step.h"
 #include "optimization/full_body/link_geometry.h"
 #include "optimization/full_body/stance_foot_position.h"
-#include "optimization/full_body/timed_constraint_set.h"
-#include "optimization/full_body/timed_cost_term.h"
 #include "optimization/jump_task/jump_task_validator.h"
 #include "optimization/nlp/infinity.h"
 #include "optimization/nlp/knot_cost_term.h"
@@ -68,7 +66,6 @@ FullBodyTranscription::FullBodyTranscription(const multibody::Model& model, cons
       task_(task),
       options_(WithTaskSettings(options, task.full_body)),
       data_(std::make_shared<FullBodyKnotData>()),
-      timer_(std::make_shared<EvaluationTimer>()),
       sets_{"fb_q", "fb_v", "fb_tau", "fb_force"} {
   if (!model.floating_base || model.nq != 19 || model.nv != 18) {
     Fail("the model must have a floating base and 12 joints (nq 19, nv 18)");
@@ -389,9 +386,6 @@ void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& r
 }
 
 void FullBodyTranscription::AddDynamics() {
-  const auto wrap = [this](std::unique_ptr<ConstraintSet> set) {
-    program_.AddConstraintSet(std::make_unique<TimedConstraintSet>(std::move(set), timer_));
-  };
   // (4), one set for all intervals.
   std::vector<FullBodyDynamicsConstraint::Knot> knots;
   for (int k = 0; k < num_intervals_; ++k) {
@@ -419,10 +413,10 @@ void FullBodyTranscription::AddDynamics() {
       balance.push_back({knot.interval, knot.q, knot.v, q_index(knot.interval + 1), knot.v_next,
                          knot.foot_frames, knot.forces});
     }
-    wrap(std::make_unique<CentroidalMomentumConstraint>("fb_momentum", sets_, data_,
-                                                        std::move(balance)));
+    program_.AddConstraintSet(std::make_unique<CentroidalMomentumConstraint>(
+        "fb_momentum", sets_, data_, std::move(balance)));
   }
-  wrap(std::make_unique<FullBodyDynamicsConstraint>(
+  program_.AddConstraintSet(std::make_unique<FullBodyDynamicsConstraint>(
       "fb_dynamics", sets_, data_, std::move(knots),
       FullBodyDynamicsConstraint::JacobianMethod::kAnalytic, options_.exact_hessian,
       momentum ? FullBodyDynamicsConstraint::Rows::kJoints
@@ -439,14 +433,11 @@ void FullBodyTranscription::AddDynamics() {
       inputs(36 + r, k) = v_index(k + 1) + r;
     }
   }
-  wrap(MakeNonlinearKnotSet(options_.exact_hessian, "fb_integration", sets_, inputs,
-                            std::move(integration)));
+  program_.AddConstraintSet(MakeNonlinearKnotSet(options_.exact_hessian, "fb_integration", sets_,
+                                                 inputs, std::move(integration)));
 }
 
 void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& reference) {
-  const auto wrap = [this](std::unique_ptr<ConstraintSet> set) {
-    program_.AddConstraintSet(std::make_unique<TimedConstraintSet>(std::move(set), timer_));
-  };
   const a1::A1Parameters a1;
   // Stance feet at their contact points: the foot centre one radius above it (flat terrain).
   StanceFootPosition stance;
@@ -476,7 +467,7 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
   auto stance_set = MakeNonlinearKnotSet(options_.exact_hessian, "fb_stance_feet", sets_, inputs,
                                          std::move(stance));
   stance_set->SetBounds(bound, bound);
-  wrap(std::move(stance_set));
+  program_.AddConstraintSet(std::move(stance_set));
 
   // The initial COM on the reference's.
   ComPosition com;
@@ -487,7 +478,7 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
   auto com_set = MakeNonlinearKnotSet(options_.exact_hessian, "fb_initial_com", sets_, com_inputs,
                                       std::move(com));
   com_set->SetBounds(data_->reference_com[0], data_->reference_com[0]);
-  wrap(std::move(com_set));
+  program_.AddConstraintSet(std::move(com_set));
 
   // The final COM near the SRB's at touchdown (see the final orientation in AddVariables).
   if (options_.final_com_tolerance >= 0.0) {
@@ -501,7 +492,7 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
     const Eigen::Vector3d tol = Eigen::Vector3d::Constant(options_.final_com_tolerance);
     final_set->SetBounds(data_->reference_com[num_intervals_] - tol,
                          data_->reference_com[num_intervals_] + tol);
-    wrap(std::move(final_set));
+    program_.AddConstraintSet(std::move(final_set));
   }
 
   // Friction pyramid per stance force.
@@ -514,7 +505,7 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
                                           FrictionPyramid{task_.friction}, /*affine=*/true);
     friction->SetBounds(Eigen::VectorXd::Constant(4 * num_forces_, -kInf),
                         Eigen::VectorXd::Zero(4 * num_forces_));
-    wrap(std::move(friction));
+    program_.AddConstraintSet(std::move(friction));
   }
 
   if (options_.voltage_envelope) {
@@ -533,7 +524,7 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
     auto set = MakeFirstOrderKnotSet("fb_voltage", sets_, v_inputs, envelope, /*affine=*/true);
     const Eigen::VectorXd vmax = Eigen::VectorXd::Constant(24, m.max_voltage);
     set->SetBounds((-vmax).replicate(num_intervals_, 1), vmax.replicate(num_intervals_, 1));
-    wrap(std::move(set));
+    program_.AddConstraintSet(std::move(set));
   }
 }
 
@@ -622,7 +613,7 @@ void FullBodyTranscription::AddGeometry() {
   auto set = MakeNonlinearKnotSet(options_.exact_hessian, "fb_geometry", sets_, inputs,
                                   std::move(geometry));
   set->SetBounds(lower, upper);
-  program_.AddConstraintSet(std::make_unique<TimedConstraintSet>(std::move(set), timer_));
+  program_.AddConstraintSet(std::move(set));
 }
 
 void FullBodyTranscription::AddCosts() {
@@ -638,20 +629,16 @@ void FullBodyTranscription::AddCosts() {
                                           : s.weight_configuration * TimeShare(k - 1));
     for (int r = 0; r < 18; ++r) inputs(r, k - 1) = q_index(k) + r;
   }
-  program_.AddCostTerm(std::make_unique<TimedCostTerm>(
-      std::make_unique<KnotCostTerm<TrackingCost, 18>>("fb_tracking", sets_, inputs,
-                                                       std::move(tracking), options_.exact_hessian),
-      timer_));
+  program_.AddCostTerm(std::make_unique<KnotCostTerm<TrackingCost, 18>>(
+      "fb_tracking", sets_, inputs, std::move(tracking), options_.exact_hessian));
   Eigen::MatrixXi tau_inputs(12, num_intervals_);
   TorqueCost torque;
   for (int k = 0; k < num_intervals_; ++k) {
     for (int r = 0; r < 12; ++r) tau_inputs(r, k) = tau_index(k) + r;
     torque.weights.push_back(s.weight_torque * TimeShare(k));
   }
-  program_.AddCostTerm(std::make_unique<TimedCostTerm>(
-      std::make_unique<KnotCostTerm<TorqueCost, 12>>("fb_torque", sets_, tau_inputs,
-                                                     std::move(torque), options_.exact_hessian),
-      timer_));
+  program_.AddCostTerm(std::make_unique<KnotCostTerm<TorqueCost, 12>>(
+      "fb_torque", sets_, tau_inputs, std::move(torque), options_.exact_hessian));
 }
 
 Eigen::VectorXd FullBodyTranscription::Configuration(const Eigen::VectorXd& x, int k) const {

@@ -8,7 +8,6 @@
 
 #include "models/multibody/model.h"
 #include "optimization/full_body/dynamics_residual.h"
-#include "optimization/full_body/evaluation_timer.h"
 #include "optimization/full_body/full_body_options.h"
 #include "optimization/full_body/full_body_reference.h"
 #include "optimization/full_body/joint_plan.h"
@@ -68,7 +67,6 @@ class FullBodyTranscription {
   int PhaseOfInterval(int k) const;
   bool InStance(int k, int foot) const;
   const FullBodyKnotData& knot_data() const { return *data_; }
-  std::shared_ptr<EvaluationTimer> timer() const { return timer_; }
 
   /// Global indices into x.
   int q_index(int k) const { return q_offset_ + 18 * k; }
@@ -109,7 +107,6 @@ class FullBodyTranscription {
   JumpTask task_;
   FullBodyOptions options_;
   std::shared_ptr<FullBodyKnotData> data_;
-  std::shared_ptr<EvaluationTimer> timer_;
   Program program_;
   std::vector<std::string> sets_;
   std::vector<int> foot_frames_;

@@ -32,7 +32,7 @@ FullBodyResult SolveFullBody(const multibody::Model& model, const JumpTask& task
       options.exact_hessian ? HessianMode::kExact : HessianMode::kLimitedMemory;
   IpoptSolver solver;
   result.solver = solver.Solve(program, solver_options);
-  result.evaluation = *transcription.timer();
+  result.evaluation = program.evaluation_stats();
   result.plan = transcription.PlanFromSolution(result.solver.x);
   result.max_dynamics_residual = transcription.MaxDynamicsResidual(result.solver.x);
   return result;

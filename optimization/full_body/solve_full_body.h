@@ -3,7 +3,7 @@
 #include <string>
 
 #include "models/multibody/model.h"
-#include "optimization/full_body/evaluation_timer.h"
+#include "optimization/nlp/evaluation_stats.h"
 #include "optimization/full_body/full_body_options.h"
 #include "optimization/full_body/full_body_reference.h"
 #include "optimization/full_body/joint_plan.h"
@@ -23,9 +23,9 @@ struct FullBodyResult {
   std::vector<int> phase_knots;  // N_i
   /// Worst residual of (4) and of q_{k+1} = q_k ⊕ v_{k+1} dt, recomputed from the plan.
   double max_dynamics_residual = 0.0;
-  /// Time in the constraint blocks and cost terms (values vs first derivatives vs Hessians)
-  /// during the solve; the rest of solver.wall_time_s is Ipopt's linear algebra and L-BFGS.
-  EvaluationTimer evaluation;
+  /// Wall time in the program's evaluations (values vs first derivatives vs Hessians) during
+  /// the solve; the rest of solver.wall_time_s is Ipopt's linear algebra and L-BFGS.
+  EvaluationStats evaluation;
   double build_time_s = 0.0;
 
   bool ok() const { return solver.success; }

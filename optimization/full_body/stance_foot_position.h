@@ -3,12 +3,22 @@
 // A stance foot held in place at position level: the world position of the foot frame's origin
 // (the centre of the foot sphere), bounded above and below by the same point (the contact point
 // plus the sphere radius along the terrain normal). Inputs: x_k (18). Output: 3 (m).
+//
+// Its Jacobian is analytic (FirstOrderKnotSet takes it instead of AutoDiff): with the model's
+// tangent at q = (p, R_ref Exp(δ), q_j) (base velocity and rate in the base frame), the foot's
+// world velocity is J_lin ν for the linear rows J_lin of its LOCAL_WORLD_ALIGNED frame Jacobian,
+// and x's coordinates move that tangent by blockdiag(Rᵀ, J_r(δ), I): ∂p/∂x = J_lin ·
+// blockdiag(Rᵀ, J_r(δ), I), as in AnalyticDynamicsJacobian. Forward-mode AutoDiff through the
+// whole model's kinematics (18 directions) took 7.4 ms of a 19 ms Jacobian evaluation on the
+// barrel roll, the most of any block.
 
 #include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "framework/math/so3.h"
+#include "models/multibody/jacobian.h"
 #include "models/multibody/kinematics.h"
 #include "optimization/full_body/dynamics_residual.h"
 
@@ -32,6 +42,26 @@ struct StanceFootPosition {
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     multibody::ForwardKinematics(model, work, q);
     y = multibody::FramePosition(model, work, foot_frames[j]);
+  }
+
+  void ValueAndJacobian(int j, const Eigen::Matrix<double, kInputSize, 1>& x,
+                        Eigen::Matrix<double, kOutputSize, 1>& y,
+                        Eigen::Matrix<double, kOutputSize, kInputSize>& jacobian) const {
+    const multibody::Model& model = *data->model;
+    const multibody::VectorX<double> q = data->Configuration<double>(knots[j], x);
+    multibody::Data& work = FullBodyWorkspace<double>(model);
+    multibody::ForwardKinematics(model, work, q);
+    y = multibody::FramePosition(model, work, foot_frames[j]);
+    thread_local multibody::Matrix6X<double> frame_jacobian;  // sized once per thread
+    multibody::FrameJacobian(model, work, foot_frames[j],
+                             multibody::ReferenceFrame::kLocalWorldAligned, frame_jacobian);
+    const Eigen::Matrix3d rotation_t =
+        math::QuaternionToRotation(Eigen::Vector4d(q.segment<4>(3))).transpose();
+    const auto linear = frame_jacobian.topRows<3>();
+    jacobian.leftCols<3>().noalias() = linear.leftCols<3>() * rotation_t;
+    jacobian.middleCols<3>(3).noalias() =
+        linear.middleCols<3>(3) * math::RightJacobian(x.segment<3>(3));
+    jacobian.rightCols<kFbJoints>() = linear.rightCols<kFbJoints>();
   }
 };
 

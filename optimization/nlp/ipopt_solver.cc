@@ -324,6 +324,7 @@ void UseOneBlasThread() {
 }  // namespace
 
 SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) {
+  program.SetEvaluationThreads(options.evaluation_threads);
   program.Build();
   if (options.single_threaded_blas) UseOneBlasThread();
   const bool exact_hessian = options.hessian == HessianMode::kExact ||

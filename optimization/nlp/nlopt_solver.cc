@@ -130,6 +130,7 @@ NloptSolver::NloptSolver(nlopt::algorithm algorithm) : algorithm_(algorithm) {
 }
 
 SolverResult NloptSolver::Solve(Program& program, const SolverOptions& options) {
+  program.SetEvaluationThreads(options.evaluation_threads);
   program.Build();
   const int n = program.num_variables();
   const int m = program.num_constraints();

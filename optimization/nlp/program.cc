@@ -1,9 +1,11 @@
 #include "optimization/nlp/program.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 namespace caper::opt {
 
@@ -37,6 +39,15 @@ void Program::AddCostTermImpl(std::unique_ptr<CostTerm> term) {
     }
   }
   costs_.push_back(std::move(term));
+  built_ = false;
+}
+
+void Program::SetEvaluationThreads(int n) {
+  if (n < 0) {
+    throw std::invalid_argument("program: evaluation threads must be >= 0 (0: one per core), got " +
+                                std::to_string(n));
+  }
+  requested_threads_ = n;
   built_ = false;
 }
 
@@ -172,8 +183,26 @@ void Program::Build() {
     cost_blocks_.push_back(std::move(block));
   }
   hessian_pattern_ = has_exact_hessian_ ? std::move(hessian) : SparsityPattern{};
-  local_x_.resize(static_cast<Eigen::Index>(max_local));
-  local_gradient_.resize(static_cast<Eigen::Index>(max_local));
+  for (size_t i = 0; i < costs_.size(); ++i) {
+    cost_blocks_[i].local_gradient.resize(
+        static_cast<Eigen::Index>(cost_blocks_[i].layout.to_global.size()));
+  }
+  threads_ = requested_threads_ > 0
+                 ? requested_threads_
+                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  if (threads_ > 1 && (!team_ || team_->size() != threads_)) {
+    team_ = std::make_unique<ThreadTeam>(threads_);
+  }
+  local_x_.assign(static_cast<size_t>(threads_),
+                  Eigen::VectorXd(static_cast<Eigen::Index>(max_local)));
+  const int num_sets = static_cast<int>(constraints_.size());
+  const int num_terms = static_cast<int>(costs_.size());
+  value_schedule_.Reset(num_sets);
+  cost_schedule_.Reset(num_terms);
+  jacobian_schedule_.Reset(num_sets);
+  gradient_schedule_.Reset(num_terms);
+  hessian_schedule_.Reset(num_sets + num_terms);
+  stats_ = EvaluationStats{};
   built_ = true;
 }
 
@@ -237,19 +266,77 @@ Eigen::VectorXd Program::Values(const Eigen::VectorXd& x, const std::string& nam
 }
 
 Eigen::Ref<const Eigen::VectorXd> Program::Local(const Layout& layout,
-                                                 const Eigen::Ref<const Eigen::VectorXd>& x) {
+                                                 const Eigen::Ref<const Eigen::VectorXd>& x,
+                                                 int thread) {
   const Eigen::Index size = static_cast<Eigen::Index>(layout.to_global.size());
   if (layout.contiguous_offset >= 0) return x.segment(layout.contiguous_offset, size);
-  for (Eigen::Index i = 0; i < size; ++i) local_x_[i] = x[layout.to_global[i]];
-  return local_x_.head(size);
+  Eigen::VectorXd& buffer = local_x_[static_cast<size_t>(thread)];
+  for (Eigen::Index i = 0; i < size; ++i) buffer[i] = x[layout.to_global[i]];
+  return buffer.head(size);
+}
+
+void Program::Schedule::Reset(int blocks) {
+  order.resize(static_cast<size_t>(blocks));
+  for (int i = 0; i < blocks; ++i) order[static_cast<size_t>(i)] = i;
+  seconds.assign(static_cast<size_t>(blocks), 0.0);
+}
+
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Adds the wall time of a scope to a figure of EvaluationStats, and counts the call.
+class ScopedTime {
+ public:
+  ScopedTime(double& seconds, int& calls)
+      : seconds_(seconds), start_(std::chrono::steady_clock::now()) {
+    ++calls;
+  }
+  ~ScopedTime() { seconds_ += SecondsSince(start_); }
+  ScopedTime(const ScopedTime&) = delete;
+  ScopedTime& operator=(const ScopedTime&) = delete;
+
+ private:
+  double& seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+template <class Task>
+void Program::RunBlocks(Schedule& schedule, const Task& task) {
+  const int n = static_cast<int>(schedule.order.size());
+  if (threads_ <= 1 || n <= 1) {
+    for (int i = 0; i < n; ++i) task(i, 0);
+    return;
+  }
+  // The slowest blocks first (a handful of blocks: insertion sort, no allocation), so that
+  // dynamic scheduling fills the threads evenly.
+  std::vector<int>& order = schedule.order;
+  for (int a = 1; a < n; ++a) {
+    for (int b = a; b > 0 && schedule.seconds[order[b]] > schedule.seconds[order[b - 1]]; --b) {
+      std::swap(order[b], order[b - 1]);
+    }
+  }
+  team_->ForEach(n, [&](int j, int thread) {
+    const int block = order[j];
+    const auto start = std::chrono::steady_clock::now();
+    task(block, thread);
+    schedule.seconds[block] = SecondsSince(start);
+  });
 }
 
 double Program::EvaluateCost(const Eigen::Ref<const Eigen::VectorXd>& x) {
   RequireBuilt("EvaluateCost");
   RequireSize("x", x.size(), num_variables_);
+  ScopedTime time(stats_.value_s, stats_.value_calls);
+  RunBlocks(cost_schedule_, [&](int i, int thread) {
+    cost_blocks_[i].value = costs_[i]->Evaluate(Local(cost_blocks_[i].layout, x, thread));
+  });
   double f = 0.0;
-  for (size_t i = 0; i < costs_.size(); ++i)
-    f += costs_[i]->Evaluate(Local(cost_blocks_[i].layout, x));
+  for (const CostBlock& block : cost_blocks_) f += block.value;
   return f;
 }
 
@@ -258,13 +345,17 @@ void Program::EvaluateCostGradient(const Eigen::Ref<const Eigen::VectorXd>& x,
   RequireBuilt("EvaluateCostGradient");
   RequireSize("x", x.size(), num_variables_);
   RequireSize("gradient", gradient.size(), num_variables_);
+  ScopedTime time(stats_.derivative_s, stats_.derivative_calls);
+  RunBlocks(gradient_schedule_, [&](int i, int thread) {
+    CostBlock& block = cost_blocks_[i];
+    costs_[i]->EvaluateGradient(Local(block.layout, x, thread), block.local_gradient);
+  });
   gradient.setZero();
-  for (size_t i = 0; i < costs_.size(); ++i) {
-    const Layout& layout = cost_blocks_[i].layout;
-    const Eigen::Index size = static_cast<Eigen::Index>(layout.to_global.size());
-    auto local_gradient = local_gradient_.head(size);
-    costs_[i]->EvaluateGradient(Local(layout, x), local_gradient);
-    for (Eigen::Index j = 0; j < size; ++j) gradient[layout.to_global[j]] += local_gradient[j];
+  for (const CostBlock& block : cost_blocks_) {
+    const std::vector<int>& to_global = block.layout.to_global;
+    for (size_t j = 0; j < to_global.size(); ++j) {
+      gradient[to_global[j]] += block.local_gradient[static_cast<Eigen::Index>(j)];
+    }
   }
 }
 
@@ -273,11 +364,12 @@ void Program::EvaluateConstraints(const Eigen::Ref<const Eigen::VectorXd>& x,
   RequireBuilt("EvaluateConstraints");
   RequireSize("x", x.size(), num_variables_);
   RequireSize("g", g.size(), num_constraints_);
-  for (size_t i = 0; i < constraints_.size(); ++i) {
+  ScopedTime time(stats_.value_s, stats_.value_calls);
+  RunBlocks(value_schedule_, [&](int i, int thread) {
     const ConstraintBlock& block = constraint_blocks_[i];
-    constraints_[i]->Evaluate(Local(block.layout, x),
+    constraints_[i]->Evaluate(Local(block.layout, x, thread),
                               g.segment(block.row_offset, constraints_[i]->size()));
-  }
+  });
 }
 
 void Program::EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -286,11 +378,12 @@ void Program::EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x,
   RequireSize("x", x.size(), num_variables_);
   RequireSize("Jacobian values", values.size(),
               static_cast<Eigen::Index>(jacobian_pattern_.size()));
-  for (size_t i = 0; i < constraints_.size(); ++i) {
+  ScopedTime time(stats_.derivative_s, stats_.derivative_calls);
+  RunBlocks(jacobian_schedule_, [&](int i, int thread) {
     const ConstraintBlock& block = constraint_blocks_[i];
-    constraints_[i]->EvaluateJacobian(Local(block.layout, x),
+    constraints_[i]->EvaluateJacobian(Local(block.layout, x, thread),
                                       values.segment(block.jacobian_offset, block.jacobian_count));
-  }
+  });
 }
 
 void Program::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x, double obj_factor,
@@ -303,18 +396,22 @@ void Program::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x, double
   RequireSize("x", x.size(), num_variables_);
   RequireSize("lambda", lambda.size(), num_constraints_);
   RequireSize("Hessian values", values.size(), static_cast<Eigen::Index>(hessian_pattern_.size()));
-  for (size_t i = 0; i < constraints_.size(); ++i) {
-    const ConstraintBlock& block = constraint_blocks_[i];
-    if (block.hessian_count == 0 && !constraints_[i]->HasHessian()) continue;
-    constraints_[i]->EvaluateHessian(Local(block.layout, x),
-                                     lambda.segment(block.row_offset, constraints_[i]->size()),
-                                     values.segment(block.hessian_offset, block.hessian_count));
-  }
-  for (size_t i = 0; i < costs_.size(); ++i) {
-    const CostBlock& block = cost_blocks_[i];
-    costs_[i]->EvaluateHessian(Local(block.layout, x), obj_factor,
-                               values.segment(block.hessian_offset, block.hessian_count));
-  }
+  ScopedTime time(stats_.hessian_s, stats_.hessian_calls);
+  const int num_sets = static_cast<int>(constraints_.size());
+  RunBlocks(hessian_schedule_, [&](int i, int thread) {
+    if (i < num_sets) {
+      const ConstraintBlock& block = constraint_blocks_[i];
+      if (block.hessian_count == 0 && !constraints_[i]->HasHessian()) return;
+      constraints_[i]->EvaluateHessian(Local(block.layout, x, thread),
+                                       lambda.segment(block.row_offset, constraints_[i]->size()),
+                                       values.segment(block.hessian_offset, block.hessian_count));
+    } else {
+      const CostBlock& block = cost_blocks_[i - num_sets];
+      costs_[i - num_sets]->EvaluateHessian(
+          Local(block.layout, x, thread), obj_factor,
+          values.segment(block.hessian_offset, block.hessian_count));
+    }
+  });
 }
 
 double Program::MaxConstraintViolation(const Eigen::Ref<const Eigen::VectorXd>& x,

@@ -10,7 +10,9 @@
 
 #include "optimization/nlp/constraint_set.h"
 #include "optimization/nlp/cost_term.h"
+#include "optimization/nlp/evaluation_stats.h"
 #include "optimization/nlp/sparsity.h"
+#include "optimization/nlp/thread_team.h"
 #include "optimization/nlp/variable_set.h"
 
 namespace caper::opt {
@@ -29,6 +31,13 @@ namespace caper::opt {
 /// order in x see a view of x; the others see a preallocated gathered copy. Jacobian and
 /// Hessian values are written in place, each block into its own slice, in declared order;
 /// duplicate (row, col) entries add up (Ipopt's convention).
+///
+/// With SetEvaluationThreads(n > 1) the blocks of one evaluation run on n threads (a
+/// ThreadTeam), the slowest of the previous call first. A block runs on one thread at a time and
+/// writes only its own slice, and the cost values and gradients are summed afterwards in
+/// declared order, so every result is bit for bit the one of a single thread. Blocks may share
+/// only immutable data (or thread_local workspaces) with each other. An exception thrown by a
+/// block is rethrown once every block of that evaluation has run.
 ///
 /// Solvers call Build() at the start of every solve, so blocks added and bounds or initial
 /// guesses changed since the last solve take effect. Evaluating before Build() throws
@@ -66,6 +75,15 @@ class Program {
     return constraints_;
   }
   const std::vector<std::unique_ptr<CostTerm>>& cost_terms() const { return costs_; }
+
+  /// The number of threads evaluations use: n >= 1, or 0 for one per core
+  /// (std::thread::hardware_concurrency). Default 1. Takes effect at the next Build(). Throws
+  /// std::invalid_argument if n < 0.
+  void SetEvaluationThreads(int n);
+  /// The threads evaluations use since the last Build() (0 before the first).
+  int evaluation_threads() const { return threads_; }
+  /// Wall time and calls of the evaluations since the last Build().
+  const EvaluationStats& evaluation_stats() const { return stats_; }
 
   /// Resolves names and builds patterns and buffers. Throws std::invalid_argument if a block
   /// reads an unknown variable set, or declares a pattern entry out of range (naming the block).
@@ -136,6 +154,14 @@ class Program {
   struct CostBlock {
     Layout layout;
     int hessian_offset = 0, hessian_count = 0;
+    double value = 0.0;              // this term's f at the last EvaluateCost
+    Eigen::VectorXd local_gradient;  // this term's gradient at the last EvaluateCostGradient
+  };
+  // The order blocks start in when run on several threads: the slowest at the last call first.
+  struct Schedule {
+    std::vector<int> order;
+    std::vector<double> seconds;
+    void Reset(int blocks);
   };
 
   // One field of every variable set, stacked in x's order.
@@ -145,9 +171,12 @@ class Program {
   Layout MakeLayout(const std::string& block, const std::vector<std::string>& sets) const;
   void RequireBuilt(const char* what) const;
   void RequireSize(const char* what, Eigen::Index size, Eigen::Index expected) const;
-  // x_local of a block: a view of x, or the gathered copy in local_x_.
+  // x_local of a block: a view of x, or the gathered copy in the thread's buffer.
   Eigen::Ref<const Eigen::VectorXd> Local(const Layout& layout,
-                                          const Eigen::Ref<const Eigen::VectorXd>& x);
+                                          const Eigen::Ref<const Eigen::VectorXd>& x, int thread);
+  // Calls task(block, thread) for every block of the schedule (see the class comment).
+  template <class Task>
+  void RunBlocks(Schedule& schedule, const Task& task);
 
   std::vector<std::unique_ptr<VariableSet>> variables_;
   std::vector<std::unique_ptr<ConstraintSet>> constraints_;
@@ -163,8 +192,13 @@ class Program {
   SparsityPattern jacobian_pattern_;
   SparsityPattern hessian_pattern_;
   bool has_exact_hessian_ = false;
-  Eigen::VectorXd local_x_;         // gather buffer, largest block size
-  Eigen::VectorXd local_gradient_;  // cost gradient buffer, largest block size
+  int requested_threads_ = 1;
+  int threads_ = 0;
+  std::vector<Eigen::VectorXd> local_x_;  // a gather buffer per thread, largest block size
+  Schedule value_schedule_, cost_schedule_, jacobian_schedule_, gradient_schedule_,
+      hessian_schedule_;  // the Hessian's: the constraint sets, then the cost terms
+  EvaluationStats stats_;
+  std::unique_ptr<ThreadTeam> team_;  // when threads_ > 1
 };
 
 }  // namespace caper::opt

@@ -60,6 +60,9 @@ struct SolverOptions {
   /// pass-through options mumps_pivot_order, mumps_scaling, mumps_permuting_scaling,
   /// mumps_mem_percent, mumps_pivtol and mumps_pivtolmax keep their meaning.
   IpoptLinearSolver linear_solver = IpoptLinearSolver::kMumpsAllColumns;
+  /// Threads the Program evaluates its blocks on (Program::SetEvaluationThreads; 0: one per
+  /// core). The linear algebra stays on the calling thread.
+  int evaluation_threads = 1;
 
   std::map<std::string, std::string> string_options;
   std::map<std::string, int> int_options;
