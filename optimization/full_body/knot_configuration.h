@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "framework/math/scalar.h"
+#include "framework/math/so3.h"
 #include "models/multibody/data.h"
 #include "models/multibody/model.h"
 
@@ -79,6 +80,23 @@ multibody::VectorX<T> ConfigurationFromKnot(const Eigen::Vector4d& reference_qua
   q.template segment<4>(3) = QuaternionMultiply(reference_quaternion, QuaternionExp(delta));
   q.template tail<kFbJoints>() = x.template segment<kFbJoints>(offset + 6);
   return q;
+}
+
+/// ∂f/∂x at knot coordinates x from ∂f/∂ν, the derivative of f(q) along the model's tangent at
+/// q = ConfigurationFromKnot(x) (base velocity and rate in the base frame, then the joints):
+///   ∂f/∂x = ∂f/∂ν · blockdiag(Rᵀ, J_r(δ), I),
+/// R the base rotation of q, δ = x[3:6] (moving p by dp moves the base by Rᵀdp in its frame;
+/// δ + dδ turns it by Exp(J_r(δ) dδ)). For the analytic Jacobians of per-knot functions of q.
+template <typename Tangent, typename Knot>
+void KnotCoordinateDerivative(const Eigen::Vector4d& base_quaternion, const Eigen::Vector3d& delta,
+                              const Eigen::MatrixBase<Tangent>& d_tangent,
+                              const Eigen::MatrixBase<Knot>& d_knot) {
+  auto& out = const_cast<Eigen::MatrixBase<Knot>&>(d_knot);  // Eigen's idiom for outputs
+  out.template leftCols<3>().noalias() =
+      d_tangent.template leftCols<3>() * math::QuaternionToRotation(base_quaternion).transpose();
+  out.template middleCols<3>(3).noalias() =
+      d_tangent.template middleCols<3>(3) * math::RightJacobian(delta);
+  out.template rightCols<kFbJoints>() = d_tangent.template rightCols<kFbJoints>();
 }
 
 /// A DataTpl<T> per thread and scalar type, built once for `model` (per-knot functors run many

@@ -8,7 +8,7 @@
 // tangent at q = (p, R_ref Exp(δ), q_j) (base velocity and rate in the base frame), the foot's
 // world velocity is J_lin ν for the linear rows J_lin of its LOCAL_WORLD_ALIGNED frame Jacobian,
 // and x's coordinates move that tangent by blockdiag(Rᵀ, J_r(δ), I): ∂p/∂x = J_lin ·
-// blockdiag(Rᵀ, J_r(δ), I), as in AnalyticDynamicsJacobian. Forward-mode AutoDiff through the
+// blockdiag(Rᵀ, J_r(δ), I) (KnotCoordinateDerivative). Forward-mode AutoDiff through the
 // whole model's kinematics (18 directions) took 7.4 ms of a 19 ms Jacobian evaluation on the
 // barrel roll, the most of any block.
 
@@ -17,7 +17,6 @@
 
 #include <Eigen/Core>
 
-#include "framework/math/so3.h"
 #include "models/multibody/jacobian.h"
 #include "models/multibody/kinematics.h"
 #include "optimization/full_body/dynamics_residual.h"
@@ -55,13 +54,8 @@ struct StanceFootPosition {
     thread_local multibody::Matrix6X<double> frame_jacobian;  // sized once per thread
     multibody::FrameJacobian(model, work, foot_frames[j],
                              multibody::ReferenceFrame::kLocalWorldAligned, frame_jacobian);
-    const Eigen::Matrix3d rotation_t =
-        math::QuaternionToRotation(Eigen::Vector4d(q.segment<4>(3))).transpose();
-    const auto linear = frame_jacobian.topRows<3>();
-    jacobian.leftCols<3>().noalias() = linear.leftCols<3>() * rotation_t;
-    jacobian.middleCols<3>(3).noalias() =
-        linear.middleCols<3>(3) * math::RightJacobian(x.segment<3>(3));
-    jacobian.rightCols<kFbJoints>() = linear.rightCols<kFbJoints>();
+    KnotCoordinateDerivative(q.segment<4>(3), x.segment<3>(3), frame_jacobian.topRows<3>(),
+                             jacobian);
   }
 };
 

@@ -14,11 +14,18 @@ namespace caper::opt {
 /// f(x_local) = Σ_k φ(k, x_local[knot_inputs.col(k)]) with a scalar per-knot function φ written
 /// as an AutoDiffFunction functor with one output (Eigen::Matrix<T, 1, 1>). knot_inputs follows
 /// KnotConstraintSet's convention (kIn × K local indices, at most once per knot). The gradient
-/// and, with exact_hessian, the per-knot lower-triangle Hessians come from AutoDiff.
+/// and, with exact_hessian, the per-knot lower-triangle Hessians come from AutoDiff; a functor
+/// that knows its gradient in closed form gives it as a const `ValueAndJacobian(int knot, const
+/// Input&, Output&, Jacobian&)` in double (AutoDiffFunction's types), called instead.
 template <class Functor, int kIn>
 class KnotCostTerm final : public CostTerm {
  public:
   using Function = AutoDiffFunction<Functor, kIn, 1>;
+  static constexpr bool kAnalyticGradient =
+      requires(const Functor& f, typename Function::Input x, typename Function::Output y,
+               typename Function::Jacobian jacobian) {
+    f.ValueAndJacobian(0, x, y, jacobian);
+  };
 
   /// Throws std::invalid_argument on a negative index or an index twice in one knot.
   KnotCostTerm(std::string name, std::vector<std::string> variable_sets,
@@ -62,7 +69,11 @@ class KnotCostTerm final : public CostTerm {
     gradient.setZero();
     for (int k = 0; k < num_knots(); ++k) {
       Gather(x_local, k);
-      function_.ValueAndJacobian(k, input_, output_, jacobian_);
+      if constexpr (kAnalyticGradient) {
+        function_.functor().ValueAndJacobian(k, input_, output_, jacobian_);
+      } else {
+        function_.ValueAndJacobian(k, input_, output_, jacobian_);
+      }
       for (int i = 0; i < function_.input_size(); ++i) {
         gradient[knot_inputs_(i, k)] += jacobian_(0, i);
       }
