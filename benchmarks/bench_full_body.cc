@@ -7,11 +7,12 @@
 //   bench_full_body [--dt SECONDS] [--cap SECONDS] [--max-iterations N] [--ipopt NAME=VALUE]
 //                   [--ipopt-int NAME=VALUE] [--ipopt-str NAME=VALUE]
 //                   [--scales Q,V,TAU,F] [--guess leg_ik|leg_ik_joints|final_joints]
-//                   [--exact-hessian|--lbfgs] [--threads N]
+//                   [--exact-hessian|--lbfgs] [--threads N] [--no-heap-retention]
 //                   [--block-times] [--verbose] [TASK...]
 //
 // --threads: the threads the program's blocks are evaluated on (SolverOptions::
 // evaluation_threads; 0 one per core; default: the options').
+// --no-heap-retention: SolverOptions::retain_factorization_memory off.
 // --exact-hessian / --lbfgs: FullBodyOptions::exact_hessian on / off (default: the options').
 // --block-times: no solve; per block of the exact-Hessian transcription, the time of one
 // Jacobian (gradient) and one Hessian evaluation at the initial guess (λ = 1, mean of 5).
@@ -140,6 +141,8 @@ int Run(int argc, char** argv) {
       options.task_transcription = false;
     } else if (arg == "--threads" && i + 1 < argc) {
       options.solver.evaluation_threads = std::atoi(argv[++i]);
+    } else if (arg == "--no-heap-retention") {
+      options.solver.retain_factorization_memory = false;
     } else if (arg == "--lbfgs") {
       options.exact_hessian = false;
     } else if (arg == "--block-times") {

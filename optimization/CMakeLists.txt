@@ -4,7 +4,8 @@ set_source_files_properties(full_body/full_body_transcription.cc srb_timing/srb_
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # MUMPS behind MA57's entry points, as the libhsl.so that Ipopt 3.11 loads for `linear_solver
 # ma57` (see linear_solver/mumps_ma57_adapter.h); shared, so that Ipopt's dlopen finds it loaded.
-add_library(caper_mumps_ma57 SHARED linear_solver/mumps_ma57_adapter.cc)
+add_library(caper_mumps_ma57 SHARED linear_solver/mumps_ma57_adapter.cc
+                                   linear_solver/heap_retention_scope.cc)
 set_target_properties(caper_mumps_ma57 PROPERTIES OUTPUT_NAME hsl)
 target_include_directories(caper_mumps_ma57 PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(caper_mumps_ma57 PRIVATE ${MUMPS_INCLUDE_DIR})

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include "optimization/linear_solver/heap_retention_scope.h"
 #include "optimization/linear_solver/mumps_ma57_adapter.h"
 
 namespace caper::opt {
@@ -355,6 +357,8 @@ SolverResult IpoptSolver::Solve(Program& program, const SolverOptions& options) 
   // MUMPS through the MA57 adapter, whose instances live in this session (also for a
   // pass-through `linear_solver ma57`). MC19, the loader's default system scaling, is not in the
   // adapter (MUMPS scales for itself).
+  std::optional<HeapRetentionScope> heap_retention;  // ends after the session's MUMPS instances
+  if (options.retain_factorization_memory) heap_retention.emplace();
   MumpsMa57Session mumps_session(MumpsSettings(options));
   if (options.linear_solver == IpoptLinearSolver::kMumpsAllColumns &&
       options.string_options.count("linear_solver") == 0) {

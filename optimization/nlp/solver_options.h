@@ -63,6 +63,9 @@ struct SolverOptions {
   /// Threads the Program evaluates its blocks on (Program::SetEvaluationThreads; 0: one per
   /// core). The linear algebra stays on the calling thread.
   int evaluation_threads = 1;
+  /// Ipopt: keep the memory each factorization frees for the next (HeapRetentionScope, for the
+  /// solve): double barrel roll, 40 iterations, 10.5 -> 4.2 s of factorization.
+  bool retain_factorization_memory = true;
 
   std::map<std::string, std::string> string_options;
   std::map<std::string, int> int_options;

@@ -1,0 +1,32 @@
+#pragma once
+
+namespace caper::opt {
+
+/// While one of these is alive, glibc's malloc serves large blocks from the heap (mallopt
+/// M_MMAP_MAX 0) and keeps freed memory mapped (M_TRIM_THRESHOLD at its maximum), so that each
+/// sparse factorization of a solve reuses the pages of the one before instead of mapping fresh
+/// ones and faulting them in.
+///
+/// Why: MUMPS allocates its factor workspace at every factorization and frees it after the next,
+/// and blocks that large come from mmap, so every factorization paid the kernel for zeroed pages.
+/// (glibc's dynamic mmap threshold stops at 32 MiB.) Measured on the double barrel roll (349
+/// knots, 40 Ipopt iterations, AMD EPYC VM, interleaved): the factorizations took 10.5 s of
+/// wall, 3.0 s of it system time, and 4.2 s with the pages kept; the 40 iterations 21.3 s and
+/// 10.9-11.1 s.
+///
+/// Process-wide settings, counted: the first scope sets them, the last one to end restores
+/// glibc's defaults (mmap above the threshold, the 128 KiB trim threshold; the dynamic mmap
+/// threshold stays off) and returns the free memory to the system (malloc_trim). Scopes may live
+/// on several threads at once. A no-op with a C library other than glibc.
+class HeapRetentionScope {
+ public:
+  HeapRetentionScope();
+  ~HeapRetentionScope();
+  HeapRetentionScope(const HeapRetentionScope&) = delete;
+  HeapRetentionScope& operator=(const HeapRetentionScope&) = delete;
+
+  /// Scopes alive in the process.
+  static int active();
+};
+
+}  // namespace caper::opt
