@@ -61,8 +61,9 @@ struct TrackingCost {
         x.segment<kFbJoints>(6) - data->final_joints;
     const double w = weights[j];
     y[0] = w * (com_error.squaredNorm() + delta.squaredNorm() + joint_error.squaredNorm());
-    KnotCoordinateDerivative(q.segment<4>(3), delta,
-                             (2.0 * w) * com_error.transpose() * com_jacobian, gradient);
+    const Eigen::Matrix<double, 1, kFbVelocitySize> d_tangent =
+        (2.0 * w) * com_error.transpose() * com_jacobian;
+    KnotCoordinateDerivative(q.segment<4>(3), delta, d_tangent, gradient);
     gradient.segment<3>(3) += (2.0 * w) * delta.transpose();
     gradient.segment<kFbJoints>(6) += (2.0 * w) * joint_error.transpose();
   }

@@ -39,6 +39,11 @@ constexpr int kGeometryPairs = 16;   // knee/foot spheres of 4 neighbouring leg 
 constexpr int kGeometryTrunk = 4;    // foot spheres against the trunk
 using A1Geometry = LinkGeometry<kGeometryPoints, kGeometryPairs, kGeometryTrunk>;
 
+// The closed-form first derivatives (stance_foot_position.h, full_body_costs.h): a signature that
+// drifted would fall back to AutoDiff silently.
+static_assert(FirstOrderKnotSet<StanceFootPosition>::kAnalyticJacobian);
+static_assert(KnotCostTerm<TrackingCost, kFbKnotSize>::kAnalyticGradient);
+
 [[noreturn]] void Fail(const std::string& what) {
   throw std::invalid_argument("full-body transcription: " + what);
 }

@@ -7,7 +7,21 @@
 #include <stdexcept>
 #include <thread>
 
+#include <sched.h>
+
 namespace caper::opt {
+namespace {
+
+// The cores this process may run on: its affinity mask (a cpuset container's cores, not the
+// host's).
+int UsableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+}  // namespace
 
 VariableSet& Program::AddVariableSet(VariableSet set) {
   for (const auto& v : variables_) {
@@ -187,9 +201,8 @@ void Program::Build() {
     cost_blocks_[i].local_gradient.resize(
         static_cast<Eigen::Index>(cost_blocks_[i].layout.to_global.size()));
   }
-  threads_ = requested_threads_ > 0
-                 ? requested_threads_
-                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int max_blocks = std::max(1, static_cast<int>(constraints_.size() + costs_.size()));
+  threads_ = std::min(requested_threads_ > 0 ? requested_threads_ : UsableCores(), max_blocks);
   if (threads_ > 1 && (!team_ || team_->size() != threads_)) {
     team_ = std::make_unique<ThreadTeam>(threads_);
   }

@@ -36,8 +36,8 @@ namespace caper::opt {
 /// ThreadTeam), the slowest of the previous call first. A block runs on one thread at a time and
 /// writes only its own slice, and the cost values and gradients are summed afterwards in
 /// declared order, so every result is bit for bit the one of a single thread. Blocks may share
-/// only immutable data (or thread_local workspaces) with each other. An exception thrown by a
-/// block is rethrown once every block of that evaluation has run.
+/// only immutable data (or thread_local workspaces) with each other. An exception a block throws
+/// reaches the caller (on several threads, once the other blocks of that evaluation have run).
 ///
 /// Solvers call Build() at the start of every solve, so blocks added and bounds or initial
 /// guesses changed since the last solve take effect. Evaluating before Build() throws
@@ -76,9 +76,10 @@ class Program {
   }
   const std::vector<std::unique_ptr<CostTerm>>& cost_terms() const { return costs_; }
 
-  /// The number of threads evaluations use: n >= 1, or 0 for one per core
-  /// (std::thread::hardware_concurrency). Default 1. Takes effect at the next Build(). Throws
-  /// std::invalid_argument if n < 0.
+  /// The number of threads evaluations use: n >= 1, or 0 for one per core this process may run
+  /// on (sched_getaffinity); never more than the largest number of blocks of one evaluation.
+  /// Default 1. Takes effect at the next Build(); IpoptSolver and NloptSolver set it from
+  /// SolverOptions::evaluation_threads. Throws std::invalid_argument if n < 0.
   void SetEvaluationThreads(int n);
   /// The threads evaluations use since the last Build() (0 before the first).
   int evaluation_threads() const { return threads_; }

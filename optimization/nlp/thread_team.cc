@@ -11,10 +11,17 @@ ThreadTeam::ThreadTeam(int threads) {
     throw std::invalid_argument("ThreadTeam: threads must be >= 1, got " + std::to_string(threads));
   }
   workers_.reserve(static_cast<size_t>(threads - 1));
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { WorkerLoop(t); });
+  try {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { WorkerLoop(t); });
+  } catch (...) {  // std::system_error: join the workers started, then report
+    Stop();
+    throw;
+  }
 }
 
-ThreadTeam::~ThreadTeam() {
+ThreadTeam::~ThreadTeam() { Stop(); }
+
+void ThreadTeam::Stop() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
@@ -37,6 +44,13 @@ void ThreadTeam::Claim(int thread) {
 void ThreadTeam::Run(int n) {
   count_ = n;
   next_.store(0);
+  if (workers_.empty() || n <= 1) {  // no one to wake
+    Claim(0);
+    std::exception_ptr error;
+    std::swap(error, error_);
+    if (error) std::rethrow_exception(error);
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     busy_ = static_cast<int>(workers_.size());
@@ -54,7 +68,7 @@ void ThreadTeam::Run(int n) {
 }
 
 void ThreadTeam::WorkerLoop(int thread) {
-  int seen = 0;
+  unsigned seen = 0;
   for (;;) {
     {
       std::unique_lock<std::mutex> lock(mutex_);

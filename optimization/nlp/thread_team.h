@@ -19,8 +19,9 @@ namespace caper::opt {
 /// whatever runs beside a solve. Barrel roll, Program on two threads through OpenMP: 8.6-9.0 s
 /// of wall for 11.3-11.7 CPU-s, against 9.9-10.2 CPU-s with OMP_WAIT_POLICY=passive.
 ///
-/// ForEach does not allocate. The first exception a task throws is rethrown by ForEach after the
-/// rest have run. ForEach is not reentrant, and one thread at a time may call it.
+/// ForEach does not allocate. The first exception a task throws is rethrown by ForEach, after
+/// the other tasks have run (also on a team of one). ForEach is not reentrant, and one thread at
+/// a time may call it.
 class ThreadTeam {
  public:
   /// Throws std::invalid_argument if threads < 1.
@@ -33,10 +34,6 @@ class ThreadTeam {
 
   template <class Task>
   void ForEach(int n, const Task& task) {
-    if (workers_.empty() || n <= 1) {
-      for (int i = 0; i < n; ++i) task(i, 0);
-      return;
-    }
     invoke_ = [](const void* t, int i, int thread) { (*static_cast<const Task*>(t))(i, thread); };
     task_ = &task;
     Run(n);
@@ -44,15 +41,16 @@ class ThreadTeam {
 
  private:
   void Run(int n);
+  void Stop();             // ends and joins the workers
   void Claim(int thread);  // calls the task for unclaimed indices until none is left
   void WorkerLoop(int thread);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
-  int generation_ = 0;  // one per loop; guarded by mutex_
-  int busy_ = 0;        // workers still in the current loop; guarded by mutex_
-  bool stop_ = false;   // guarded by mutex_
+  unsigned generation_ = 0;  // one per loop; guarded by mutex_
+  int busy_ = 0;             // workers still in the current loop; guarded by mutex_
+  bool stop_ = false;        // guarded by mutex_
   // The current loop, written before generation_ changes under mutex_.
   void (*invoke_)(const void*, int, int) = nullptr;
   const void* task_ = nullptr;

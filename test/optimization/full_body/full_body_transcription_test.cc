@@ -283,6 +283,41 @@ TEST(FullBodyTranscriptionTest, MomentumBalanceRowsHaveExactFirstDerivatives) {
                std::invalid_argument);
 }
 
+// The solve's blocks on three threads (thread_local workspaces, closed-form Jacobians) give the
+// numbers of one thread, bit for bit: both base transcriptions, so that every block is in one.
+TEST(FullBodyTranscriptionTest, ThreadedEvaluationGivesTheNumbersOfOneThread) {
+  const multibody::Model model = A1Model();
+  for (const bool momentum : {false, true}) {
+    FullBodyOptions options = ReducedOptions();
+    options.world_frame_step = momentum;
+    options.base_dynamics =
+        momentum ? FullBodyBaseDynamics::kMomentumBalance : FullBodyBaseDynamics::kNewtonEuler;
+    FullBodyTranscription serial(model, HopTask(2), HopReference(model, 0.08, 0.08), options);
+    FullBodyTranscription threaded(model, HopTask(2), HopReference(model, 0.08, 0.08), options);
+    serial.program().SetEvaluationThreads(1);
+    threaded.program().SetEvaluationThreads(3);
+    serial.program().Build();
+    threaded.program().Build();
+    ASSERT_EQ(threaded.program().evaluation_threads(), 3);
+    const Eigen::VectorXd x = PerturbedGuess(serial, 0.05);
+    const auto evaluate = [&x](Program& p) {
+      Eigen::VectorXd g(p.num_constraints()), gradient(p.num_variables());
+      Eigen::VectorXd jacobian(static_cast<Eigen::Index>(p.jacobian_pattern().size()));
+      for (int call = 0; call < 2; ++call) {  // the second starts the slowest blocks first
+        p.EvaluateConstraints(x, g);
+        p.EvaluateJacobian(x, jacobian);
+        p.EvaluateCostGradient(x, gradient);
+      }
+      Eigen::VectorXd all(g.size() + jacobian.size() + gradient.size() + 1);
+      all << g, jacobian, gradient, p.EvaluateCost(x);
+      return all;
+    };
+    const Eigen::VectorXd one = evaluate(serial.program());
+    const Eigen::VectorXd three = evaluate(threaded.program());
+    EXPECT_EQ(one, three) << (momentum ? "momentum balance" : "Newton-Euler");
+  }
+}
+
 // Without exact_hessian the nonlinear blocks have first derivatives only (Ipopt's L-BFGS).
 TEST(FullBodyTranscriptionTest, WithoutExactHessianTheProgramHasNone) {
   const multibody::Model model = A1Model();

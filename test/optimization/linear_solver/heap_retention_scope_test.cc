@@ -33,7 +33,15 @@ long SecondRoundFaults() {
   return faults;
 }
 
+// The scope changes glibc's malloc; a sanitizer's allocator ignores it.
+#if !defined(__GLIBC__) || defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define CAPER_HEAP_RETENTION_UNTESTABLE 1
+#endif
+
 TEST(HeapRetentionScopeTest, ASecondLargeBlockReusesThePagesOfTheFirst) {
+#ifdef CAPER_HEAP_RETENTION_UNTESTABLE
+  GTEST_SKIP() << "not glibc's malloc";
+#endif
   ASSERT_EQ(HeapRetentionScope::active(), 0);
   const long unscoped = SecondRoundFaults();
   long scoped = 0;
@@ -49,6 +57,9 @@ TEST(HeapRetentionScopeTest, ASecondLargeBlockReusesThePagesOfTheFirst) {
 }
 
 TEST(HeapRetentionScopeTest, TheLastScopeToEndRestores) {
+#ifdef CAPER_HEAP_RETENTION_UNTESTABLE
+  GTEST_SKIP() << "not glibc's malloc";
+#endif
   {
     HeapRetentionScope outer;
     {

@@ -52,22 +52,24 @@ TEST(ThreadTeamTest, RunsTasksAtTheSameTime) {
 }
 
 TEST(ThreadTeamTest, RethrowsATasksExceptionAfterTheRestAndStaysUsable) {
-  ThreadTeam team(3);
-  std::atomic<int> calls{0};
-  EXPECT_THAT(
-      [&] {
-        team.ForEach(10, [&](int i, int) {
-          ++calls;
-          if (i == 3) throw std::runtime_error("task 3 failed");
-        });
-      },
-      ::testing::ThrowsMessage<std::runtime_error>(::testing::StrEq("task 3 failed")));
-  EXPECT_EQ(calls.load(), 10);
-  std::atomic<long> sum{0};
-  for (int loop = 0; loop < 200; ++loop) {
-    team.ForEach(5, [&](int i, int) { sum += i; });
+  for (const int threads : {1, 3}) {
+    ThreadTeam team(threads);
+    std::atomic<int> calls{0};
+    EXPECT_THAT(
+        [&] {
+          team.ForEach(10, [&](int i, int) {
+            ++calls;
+            if (i == 3) throw std::runtime_error("task 3 failed");
+          });
+        },
+        ::testing::ThrowsMessage<std::runtime_error>(::testing::StrEq("task 3 failed")));
+    EXPECT_EQ(calls.load(), 10) << threads << " threads";
+    std::atomic<long> sum{0};
+    for (int loop = 0; loop < 200; ++loop) {
+      team.ForEach(5, [&](int i, int) { sum += i; });
+    }
+    EXPECT_EQ(sum.load(), 200L * (0 + 1 + 2 + 3 + 4)) << threads << " threads";
   }
-  EXPECT_EQ(sum.load(), 200L * (0 + 1 + 2 + 3 + 4));
 }
 
 TEST(ThreadTeamTest, RejectsFewerThanOneThread) {
