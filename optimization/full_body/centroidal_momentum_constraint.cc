@@ -114,7 +114,8 @@ void CentroidalMomentumConstraint::EvaluateJacobian(
     }
     for (int s = 0; s < static_cast<int>(knot.forces.size()); ++s) {
       GatherWrench(x_local, knot, s);
-      wrench_.ValueAndJacobian(wrench_entry_[j] + s, wrench_in_, wrench_out_, *wrench_jac_);
+      wrench_.functor().ValueAndJacobian(wrench_entry_[j] + s, wrench_in_, wrench_out_,
+                                         *wrench_jac_);
       for (int r = 0; r < 6; ++r) {
         for (int c = 0; c < 18; ++c) values[start + 72 * r + c] -= (*wrench_jac_)(r, c);
         for (int c = 0; c < 3; ++c) values[v++] = -(*wrench_jac_)(r, 18 + c);

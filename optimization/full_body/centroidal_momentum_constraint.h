@@ -17,8 +17,8 @@ namespace caper::opt {
 ///   (h_{k+1} − h_k)/dt − [m g; 0] − Σ_s [F_s; (p_s − c_k) × F_s] = 0,
 /// the base rows of the dynamics (4) when FullBodyDynamicsConstraint keeps only its joint rows.
 /// Exact first derivatives: ∂h/∂x_k by AutoDiff over the knot's 18 coordinates, ∂h/∂v_k = A_g(q_k)
-/// (each knot's once, shared by its two intervals), each stance foot's wrench by AutoDiff over its
-/// 21 inputs. x_local is the full-body x (local indices are global).
+/// (each knot's once, shared by its two intervals), each stance foot's wrench in closed form
+/// (ContactWrench::ValueAndJacobian). x_local is the full-body x (local indices are global).
 class CentroidalMomentumConstraint final : public ConstraintSet {
  public:
   struct Knot {

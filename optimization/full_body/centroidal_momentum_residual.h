@@ -22,6 +22,7 @@
 
 #include "models/multibody/center_of_mass.h"
 #include "models/multibody/centroidal.h"
+#include "models/multibody/jacobian.h"
 #include "optimization/full_body/dynamics_residual.h"
 
 namespace caper::opt {
@@ -66,6 +67,33 @@ struct ContactWrench {
     const Eigen::Matrix<T, 3, 1> force = x.template segment<3>(kFbKnotSize);
     y.template head<3>() = force;
     y.template tail<3>() = (foot - com).cross(force);
+  }
+
+  /// The same with its Jacobian in closed form: ∂/∂F = [I; [p_s − c]×], ∂/∂x_k of the moment
+  /// −[F]× (J_s − J_c) mapped by KnotCoordinateDerivative (J_s the foot frame's linear
+  /// LOCAL_WORLD_ALIGNED rows, J_c the COM Jacobian), zero for the force rows.
+  void ValueAndJacobian(int j, const Eigen::Matrix<double, kInputSize, 1>& x,
+                        Eigen::Matrix<double, kOutputSize, 1>& y,
+                        Eigen::Matrix<double, kOutputSize, kInputSize>& jacobian) const {
+    const multibody::Model& model = *data->model;
+    const multibody::VectorX<double> q = data->Configuration<double>(knots[j], x);
+    multibody::Data& work = FullBodyWorkspace<double>(model);
+    const multibody::Matrix3X<double>& com_jacobian =
+        multibody::CenterOfMassJacobian(model, work, q);      // runs the FK
+    thread_local multibody::Matrix6X<double> frame_jacobian;  // sized once per thread
+    multibody::FrameJacobian(model, work, foot_frames[j],
+                             multibody::ReferenceFrame::kLocalWorldAligned, frame_jacobian);
+    const Eigen::Vector3d arm = multibody::FramePosition(model, work, foot_frames[j]) - work.com;
+    const Eigen::Vector3d force = x.segment<3>(kFbKnotSize);
+    y.head<3>() = force;
+    y.tail<3>() = arm.cross(force);
+    jacobian.setZero();
+    jacobian.block<3, 3>(0, kFbKnotSize).setIdentity();
+    jacobian.block<3, 3>(3, kFbKnotSize) = math::Hat(arm);
+    const Eigen::Matrix<double, 3, kFbVelocitySize> d_tangent =
+        -math::Hat(force) * (frame_jacobian.topRows<3>() - com_jacobian);
+    KnotCoordinateDerivative(q.segment<4>(3), x.segment<3>(3), d_tangent,
+                             jacobian.block<3, kFbKnotSize>(3, 0));
   }
 };
 
