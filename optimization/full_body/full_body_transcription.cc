@@ -43,6 +43,7 @@ using A1Geometry = LinkGeometry<kGeometryPoints, kGeometryPairs, kGeometryTrunk>
 // drifted would fall back to AutoDiff silently.
 static_assert(FirstOrderKnotSet<StanceFootPosition>::kAnalyticJacobian);
 static_assert(KnotCostTerm<TrackingCost, kFbKnotSize>::kAnalyticGradient);
+static_assert(FirstOrderKnotSet<IntegrationResidual>::kAnalyticJacobian);
 
 [[noreturn]] void Fail(const std::string& what) {
   throw std::invalid_argument("full-body transcription: " + what);
