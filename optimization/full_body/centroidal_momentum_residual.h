@@ -22,7 +22,6 @@
 
 #include "models/multibody/center_of_mass.h"
 #include "models/multibody/centroidal.h"
-#include "models/multibody/jacobian.h"
 #include "optimization/full_body/dynamics_residual.h"
 
 namespace caper::opt {
@@ -79,10 +78,7 @@ struct ContactWrench {
     const multibody::VectorX<double> q = data->Configuration<double>(knots[j], x);
     multibody::Data& work = FullBodyWorkspace<double>(model);
     const multibody::Matrix3X<double>& com_jacobian =
-        multibody::CenterOfMassJacobian(model, work, q);      // runs the FK
-    thread_local multibody::Matrix6X<double> frame_jacobian;  // sized once per thread
-    multibody::FrameJacobian(model, work, foot_frames[j],
-                             multibody::ReferenceFrame::kLocalWorldAligned, frame_jacobian);
+        multibody::CenterOfMassJacobian(model, work, q);  // runs the FK
     const Eigen::Vector3d arm = multibody::FramePosition(model, work, foot_frames[j]) - work.com;
     const Eigen::Vector3d force = x.segment<3>(kFbKnotSize);
     y.head<3>() = force;
@@ -91,7 +87,7 @@ struct ContactWrench {
     jacobian.block<3, 3>(0, kFbKnotSize).setIdentity();
     jacobian.block<3, 3>(3, kFbKnotSize) = math::Hat(arm);
     const Eigen::Matrix<double, 3, kFbVelocitySize> d_tangent =
-        -math::Hat(force) * (frame_jacobian.topRows<3>() - com_jacobian);
+        -math::Hat(force) * (FrameLinearJacobian(model, work, foot_frames[j]) - com_jacobian);
     KnotCoordinateDerivative(q.segment<4>(3), x.segment<3>(3), d_tangent,
                              jacobian.block<3, kFbKnotSize>(3, 0));
   }

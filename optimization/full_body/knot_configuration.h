@@ -19,6 +19,7 @@
 #include "framework/math/scalar.h"
 #include "framework/math/so3.h"
 #include "models/multibody/data.h"
+#include "models/multibody/jacobian.h"
 #include "models/multibody/model.h"
 
 namespace caper::opt {
@@ -97,6 +98,17 @@ void KnotCoordinateDerivative(const Eigen::Vector4d& base_quaternion, const Eige
   out.template middleCols<3>(3).noalias() =
       d_tangent.template middleCols<3>(3) * math::RightJacobian(delta);
   out.template rightCols<kFbJoints>() = d_tangent.template rightCols<kFbJoints>();
+}
+
+/// The linear rows (3 × nv) of frame `frame_id`'s LOCAL_WORLD_ALIGNED Jacobian, the ∂f/∂ν of its
+/// world position for KnotCoordinateDerivative, from `work`'s placements (run the forward
+/// kinematics first). A per-thread buffer, sized once: valid until this thread's next call.
+inline auto FrameLinearJacobian(const multibody::Model& model, multibody::Data& work,
+                                int frame_id) {
+  thread_local multibody::Matrix6X<double> jacobian;
+  multibody::FrameJacobian(model, work, frame_id, multibody::ReferenceFrame::kLocalWorldAligned,
+                           jacobian);
+  return jacobian.topRows<3>();
 }
 
 /// A DataTpl<T> per thread and scalar type, built once for `model` (per-knot functors run many

@@ -17,7 +17,6 @@
 
 #include <Eigen/Core>
 
-#include "models/multibody/jacobian.h"
 #include "models/multibody/kinematics.h"
 #include "optimization/full_body/dynamics_residual.h"
 
@@ -51,11 +50,8 @@ struct StanceFootPosition {
     multibody::Data& work = FullBodyWorkspace<double>(model);
     multibody::ForwardKinematics(model, work, q);
     y = multibody::FramePosition(model, work, foot_frames[j]);
-    thread_local multibody::Matrix6X<double> frame_jacobian;  // sized once per thread
-    multibody::FrameJacobian(model, work, foot_frames[j],
-                             multibody::ReferenceFrame::kLocalWorldAligned, frame_jacobian);
-    KnotCoordinateDerivative(q.segment<4>(3), x.segment<3>(3), frame_jacobian.topRows<3>(),
-                             jacobian);
+    KnotCoordinateDerivative(q.segment<4>(3), x.segment<3>(3),
+                             FrameLinearJacobian(model, work, foot_frames[j]), jacobian);
   }
 };
 
