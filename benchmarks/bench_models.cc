@@ -27,7 +27,7 @@ using namespace caper::multibody;
 std::string A1Path() {
   if (const char* path = std::getenv("CAPER_A1_URDF")) return path;
   const std::string file = __FILE__;
-  return file.substr(0, file.rfind("/benchmarks/")) + "/models/a1/a1.urdf";
+  return file.substr(0, file.rfind("/benchmarks/")) + "/data/robots/a1/a1.urdf";
 }
 
 struct Inputs {

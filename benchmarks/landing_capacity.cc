@@ -1,10 +1,10 @@
 // What the A1's legs can absorb at touchdown, against what a landing at a given speed needs
 // (issue #6: the double backflip off 2 m meets the ground at about 6.5 m/s).
 //
-// Model: the A1 of models/a1/a1.urdf with its base fixed; one leg in the family of poses with the
-// foot under the thigh joint (hip 0, thigh α, calf −2α: thigh and calf are both 0.2 m long), which
-// is how a leg compresses under a vertical landing. Along that family, from the leg's foot Jacobian
-// J (world-aligned, linear rows):
+// Model: the A1 of data/robots/a1/a1.urdf with its base fixed; one leg in the family of poses with
+// the foot under the thigh joint (hip 0, thigh α, calf −2α: thigh and calf are both 0.2 m long),
+// which is how a leg compresses under a vertical landing. Along that family, from the leg's foot
+// Jacobian J (world-aligned, linear rows):
 //   - the largest vertical ground force within the torque limits: F_max(h) = τ_max / max_i |J_zi|
 //     (τ = Jᵀ F for a vertical F);
 //   - the fastest compression within the speed limits: |ż| = |J_z,thigh − 2 J_z,calf| · α̇_max with

@@ -1,3 +1,2 @@
 add_subdirectory(mass_spring_damper)
-add_subdirectory(cli)
 add_subdirectory(custom_jump_diagram)

@@ -16,7 +16,7 @@ struct ReportOptions {
   bool png = true;              ///< write DIR/plots/*.png (needs gnuplot)
   double replay_rate_hz = 100;  ///< frames of the replay and of the snapshot strip
   int snapshots = 8;            ///< instants in plots/snapshots.png
-  std::string urdf;             ///< robot model; empty: the A1 (models/a1/a1.urdf)
+  std::string urdf;             ///< robot model; empty: the A1 (data/robots/a1/a1.urdf)
   std::string gnuplot = "gnuplot";
 };
 

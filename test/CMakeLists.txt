@@ -33,9 +33,12 @@ target_compile_definitions(report_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>"
                                                 CAPER_REPORT_WEB_DIR="${CAPER_REPORT_WEB_DIR}")
 target_link_libraries(report_tests PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
-# The caper CLI's run, optimize and simulate commands, end to end (one small jump).
-caper_add_tests(examples_tests DIRS examples/cli examples/ablation
-                DEPS caper_optimization caper_models caper_ablation)
-add_dependencies(examples_tests caper)
-target_compile_definitions(examples_tests PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
-target_link_libraries(examples_tests PRIVATE nlohmann_json::nlohmann_json)
+# The caper CLI's run, optimize and simulate commands end to end (one small jump), and the
+# ablations.
+caper_add_tests(apps_tests DIRS apps/caper apps/ablation
+                DEPS caper_run_folder caper_ablation caper_optimization caper_models)
+foreach(target apps_tests apps_tests_slow)
+  add_dependencies(${target} caper)
+  target_compile_definitions(${target} PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
+  target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
+endforeach()

@@ -14,11 +14,11 @@
 #include <memory>
 #include <string>
 
-#include "examples/ablation/posture_pd_controller.h"
 #include "framework/core/diagram_builder.h"
 #include "framework/math/so3.h"
 #include "framework/simulator/simulator.h"
 #include "optimization/jump_task/jump_task_loader.h"
+#include "systems/controllers/posture_pd_controller.h"
 #include "systems/pipeline/jump_pipeline.h"
 #include "systems/plant/plant_integrator.h"
 
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     DiagramBuilder builder("custom_jump");
     JumpPipelineBlocks blocks;
     // The one swapped block.
-    blocks.landing_controller = std::make_unique<ablation::PosturePdController>(
+    blocks.landing_controller = std::make_unique<PosturePdController>(
         JointStateLayout::FloatingBase(12), 4, /*kp=*/40.0, /*kd=*/1.0);
     const JumpPipeline pipeline = AddJumpPipeline(&builder, task, std::move(blocks));
     const std::unique_ptr<Diagram> diagram = builder.Build();

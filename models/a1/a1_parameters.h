@@ -53,8 +53,8 @@ struct ActuatorModel {
   double TorqueLimit(double joint_speed) const;
 };
 
-// Named numbers of the Unitree A1 as modelled in models/a1/a1.urdf. Units SI (m, kg, rad, N, N·m,
-// rad/s). Leg order everywhere: FR, FL, RR, RL; joint order within a leg: hip, thigh, calf.
+// Named numbers of the Unitree A1 as modelled in data/robots/a1/a1.urdf. Units SI (m, kg, rad, N,
+// N·m, rad/s). Leg order everywhere: FR, FL, RR, RL; joint order within a leg: hip, thigh, calf.
 struct A1Parameters {
   static constexpr int kNumLegs = 4;
   static constexpr int kJointsPerLeg = 3;
@@ -100,7 +100,7 @@ struct A1Parameters {
   std::array<std::string, kNumJoints> JointNames() const;
 };
 
-// Absolute path of models/a1/a1.urdf in the source tree.
+// Absolute path of data/robots/a1/a1.urdf in the source tree.
 std::string A1UrdfPath();
 
 }  // namespace caper::a1

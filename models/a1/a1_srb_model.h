@@ -8,7 +8,8 @@
 
 namespace caper::a1 {
 
-// Single-rigid-body stand-ins for the A1 of models/a1/a1.urdf (4.713 kg trunk, 12.453 kg total).
+// Single-rigid-body stand-ins for the A1 of data/robots/a1/a1.urdf (4.713 kg trunk, 12.453 kg
+// total).
 //
 // The SRB inertia of choice is the composite inertia of the whole robot about its COM at a nominal
 // pose: multibody::CompositeRigidBodyInertia of the multibody A1 (a1.urdf, loaded once and cached

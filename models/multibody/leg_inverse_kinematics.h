@@ -37,7 +37,7 @@ struct LegIkResult {
 /// untouched. On return `data` holds ForwardKinematics and F's placement at the returned q.
 /// Allocates a 6 × nv Jacobian per call (a planning-time function, not for a control loop).
 /// Used by the full-body optimization's initial guess, the FullBodyPlanner's Remark 4 extension
-/// and the SRB + kinematics baseline (examples/ablation), so all of them move a leg the same way.
+/// and the SRB + kinematics baseline (apps/ablation), so all of them move a leg the same way.
 /// Throws std::invalid_argument if `foot_frame` is not a frame of the model, its leg is not exactly
 /// 3 joints of one coordinate each, or q is not of size nq.
 LegIkResult SolveLegInverseKinematics(const Model& model, Data& data, int foot_frame,

@@ -3,11 +3,11 @@
 #include <string>
 
 #include "models/multibody/model.h"
-#include "optimization/nlp/evaluation_stats.h"
 #include "optimization/full_body/full_body_options.h"
 #include "optimization/full_body/full_body_reference.h"
 #include "optimization/full_body/joint_plan.h"
 #include "optimization/jump_task/jump_task.h"
+#include "optimization/nlp/evaluation_stats.h"
 #include "optimization/nlp/solver_result.h"
 
 namespace caper::opt {
@@ -42,7 +42,7 @@ JointPlan FullBodyPlanFromSolution(const FullBodyTranscription& transcription,
 /// FullBodyTranscription).
 FullBodyResult SolveFullBody(const multibody::Model& model, const JumpTask& task,
                              const FullBodyReference& reference, const FullBodyOptions& options);
-/// The same on the A1 model (models/a1/a1.urdf, floating base).
+/// The same on the A1 model (data/robots/a1/a1.urdf, floating base).
 FullBodyResult SolveFullBody(const JumpTask& task, const FullBodyReference& reference,
                              const FullBodyOptions& options);
 

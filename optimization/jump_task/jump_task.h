@@ -71,7 +71,7 @@ struct FullBodySettings {
 
 /// A jump as data: where the robot starts and lands, the terrain, the contact schedule and the
 /// optimization's settings. Loaded from YAML by LoadJumpTask; the paper's jumps ship as files in
-/// examples/tasks/. Positions are of the whole-body COM in the world frame (m); rotations are
+/// data/tasks/. Positions are of the whole-body COM in the world frame (m); rotations are
 /// rotation vectors (axis × angle, rad) applied in the body frame, R_target = R_start·Exp(φ), and
 /// *unwrapped*: a double barrel roll is φ = (4π, 0, 0), not the identity.
 struct JumpTask {

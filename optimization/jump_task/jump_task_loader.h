@@ -7,7 +7,7 @@
 
 namespace caper::opt {
 
-// Jump tasks in YAML. The schema mirrors JumpTask (snake_case keys; see examples/tasks/*.yaml):
+// Jump tasks in YAML. The schema mirrors JumpTask (snake_case keys; see data/tasks/*.yaml):
 //
 //   name: lateral_jump                  # required
 //   description: "..."                  # optional, ""
@@ -42,7 +42,7 @@ JumpTask ParseJumpTask(const std::string& yaml_text, const std::string& source_n
 /// Reads and parses the YAML file at `path`.
 JumpTask LoadJumpTask(const std::string& path);
 
-/// The names of the tasks shipped in examples/tasks (file stems, sorted).
+/// The names of the tasks shipped in data/tasks (file stems, sorted).
 std::vector<std::string> BuiltinTaskNames();
 
 /// The path of built-in task `name`; throws std::invalid_argument listing the names if unknown.

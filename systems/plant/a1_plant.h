@@ -11,7 +11,7 @@
 
 namespace caper {
 
-/// The Unitree A1 (models/a1/a1.urdf, floating base) as a MultibodyPlant on `terrain`: feet
+/// The Unitree A1 (data/robots/a1/a1.urdf, floating base) as a MultibodyPlant on `terrain`: feet
 /// FR, FL, RR, RL (`contact_forces` in that order), knee spheres and the trunk box's corners as
 /// crash points, the URDF's damping, friction and effort limits. `tau` is the 12 joint torques in
 /// A1Parameters::JointNames() order.

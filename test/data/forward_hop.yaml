@@ -1,6 +1,6 @@
 # A small forward hop (0.2 m on flat ground; four legs, then flight): the reduced jump the default
 # test run takes through `caper run`, so that CI exercises the whole pipeline in about a minute.
-# Not one of the paper's jumps; the same schema and limits as examples/tasks.
+# Not one of the paper's jumps; the same schema and limits as data/tasks.
 name: forward_hop
 description: "0.2 m forward on flat ground; four legs, flight (the CI jump)"
 robot: a1

@@ -1,7 +1,7 @@
 # A small spinning hop (45 degrees of yaw in place on flat ground; four legs, then flight): the
-# reduced spin jump of the default test run's model ablation (examples/ablation, the paper's
-# Fig. 3 on a cheap problem). Not one of the paper's jumps: examples/tasks/spin_jump_90.yaml with
-# half the turn and the forward hop's knots; the same schema and limits as examples/tasks.
+# reduced spin jump of the default test run's model ablation (apps/ablation, the paper's
+# Fig. 3 on a cheap problem). Not one of the paper's jumps: data/tasks/spin_jump_90.yaml with
+# half the turn and the forward hop's knots; the same schema and limits as data/tasks.
 name: spin_hop
 description: "45 degrees of yaw in place on flat ground; four legs, flight (the CI spin)"
 robot: a1

@@ -11,7 +11,7 @@
 
 namespace caper::multibody::testing {
 
-inline std::string A1Path() { return std::string(CAPER_SOURCE_DIR) + "/models/a1/a1.urdf"; }
+inline std::string A1Path() { return std::string(CAPER_SOURCE_DIR) + "/data/robots/a1/a1.urdf"; }
 
 inline std::vector<Model> TestModels() {
   std::vector<Model> models;

@@ -172,7 +172,7 @@ TEST(UrdfParser, UnknownJointType) {
 }
 
 TEST(UrdfParser, ReadsTheA1) {
-  const Model model = ModelFromUrdfFile(std::string(CAPER_SOURCE_DIR) + "/models/a1/a1.urdf");
+  const Model model = ModelFromUrdfFile(std::string(CAPER_SOURCE_DIR) + "/data/robots/a1/a1.urdf");
   EXPECT_EQ(model.nq, 19);
   EXPECT_EQ(model.nv, 18);
   for (const char* foot : {"FR_foot", "FL_foot", "RR_foot", "RL_foot"}) {

@@ -1,4 +1,4 @@
-// The paper's jumps as shipped in examples/tasks: each loads, is consistent, and says what §IV-A
+// The paper's jumps as shipped in data/tasks: each loads, is consistent, and says what §IV-A
 // and Table II say.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Every shipped task (examples/tasks) solves at half its knots, in the default test run. The
+// Every shipped task (data/tasks) solves at half its knots, in the default test run. The
 // checks are recomputed from the knots, not read from the solver's report: SO(3) with the exact
 // exponential, the dynamics (1a) along the exact parabola, (2c), the force bounds and cone, the
 // end state, and for the double flips ∫Ω along the flip axis = 4π within 5 %. The full-size

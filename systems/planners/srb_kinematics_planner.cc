@@ -1,4 +1,4 @@
-#include "examples/ablation/srb_kinematics_planner.h"
+#include "systems/planners/srb_kinematics_planner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "models/multibody/leg_inverse_kinematics.h"
 #include "systems/controllers/leg_kinematics.h"
 
-namespace caper::ablation {
+namespace caper {
 namespace {
 
 using math::FormatFixed;
@@ -300,4 +300,4 @@ void SrbKinematicsPlanner::CalcPlan(const Context& context, opt::JointPlan* plan
                             options_, get_name());
 }
 
-}  // namespace caper::ablation
+}  // namespace caper

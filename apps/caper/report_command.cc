@@ -1,4 +1,4 @@
-#include "examples/cli/report_command.h"
+#include "apps/caper/report_command.h"
 
 #include <algorithm>
 #include <iostream>

@@ -1,4 +1,4 @@
-#include "examples/cli/model_command.h"
+#include "apps/caper/model_command.h"
 
 #include <cmath>
 #include <iostream>

@@ -7,7 +7,7 @@
 #include "optimization/srb_timing/srb_plan.h"
 #include "optimization/srb_timing/srb_timing_options.h"
 
-namespace caper::ablation {
+namespace caper {
 
 /// `task` with every phase duration fixed: T_i,min = T_i,max = T_i,initial = durations[i], and the
 /// total-time bounds (2g) widened to contain their sum. Throws std::invalid_argument if the sizes
@@ -36,4 +36,4 @@ class ManualTimingPlanner final : public LeafSystem {
   opt::SrbTimingOptions options_;
 };
 
-}  // namespace caper::ablation
+}  // namespace caper

@@ -6,12 +6,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "examples/cli/ablate_command.h"
-#include "examples/cli/model_command.h"
-#include "examples/cli/plan_command.h"
-#include "examples/cli/report_command.h"
-#include "examples/cli/run_command.h"
-#include "examples/cli/tasks_command.h"
+#include "apps/caper/ablate_command.h"
+#include "apps/caper/model_command.h"
+#include "apps/caper/plan_command.h"
+#include "apps/caper/report_command.h"
+#include "apps/caper/run_command.h"
+#include "apps/caper/tasks_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"caper: contact-timing and trajectory optimization for 3D jumping"};

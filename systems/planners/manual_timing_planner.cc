@@ -1,4 +1,4 @@
-#include "examples/ablation/manual_timing_planner.h"
+#include "systems/planners/manual_timing_planner.h"
 
 #include <algorithm>
 #include <numeric>
@@ -9,7 +9,7 @@
 
 #include "optimization/srb_timing/solve_srb_timing.h"
 
-namespace caper::ablation {
+namespace caper {
 
 opt::JumpTask TaskWithFixedTimings(const opt::JumpTask& task,
                                    const std::vector<double>& durations) {
@@ -55,4 +55,4 @@ void ManualTimingPlanner::CalcPlan(const Context& context, opt::SrbPlan* plan) c
   }
 }
 
-}  // namespace caper::ablation
+}  // namespace caper

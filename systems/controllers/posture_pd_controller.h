@@ -5,7 +5,7 @@
 #include "framework/core/leaf_system.h"
 #include "systems/controllers/joint_pd_controller.h"
 
-namespace caper::ablation {
+namespace caper {
 
 /// The "no landing controller" baseline: a plain joint PD holding the landing posture,
 ///   τ = K_p (q_des − q) − K_d q̇   (every joint, no force distribution, no trunk feedback),
@@ -27,4 +27,4 @@ class PosturePdController final : public LeafSystem {
   double kp_, kd_;
 };
 
-}  // namespace caper::ablation
+}  // namespace caper

@@ -1,8 +1,8 @@
-#include "examples/ablation/posture_pd_controller.h"
+#include "systems/controllers/posture_pd_controller.h"
 
 #include <stdexcept>
 
-namespace caper::ablation {
+namespace caper {
 
 PosturePdController::PosturePdController(const JointStateLayout& layout, int num_feet, double kp,
                                          double kd, double period)
@@ -32,4 +32,4 @@ void PosturePdController::Update(const Context& context, DiscreteValues* next) c
   (*next)[0] = kp_ * (q_des - q) - kd_ * qd;
 }
 
-}  // namespace caper::ablation
+}  // namespace caper

@@ -1,4 +1,4 @@
-// The ablations of issue #7 (examples/ablation/ablation.h) on the small forward hop
+// The ablations of issue #7 (apps/ablation/ablation.h) on the small forward hop
 // (test/data/forward_hop.yaml), each asserting the direction the physics implies: a too-short
 // flight gets no plan, a longer manual flight saturates the rear legs at least as long as the
 // optimal timings, the integrators agree on the hop's success, friction 1.0 still lands it, and
@@ -7,7 +7,7 @@
 // full-body plan in closed loop. ctest runs each TEST in its own process, so the expensive solves
 // are shared inside one TEST.
 
-#include "examples/ablation/ablation.h"
+#include "apps/ablation/ablation.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -19,11 +19,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "examples/ablation/manual_timing_planner.h"
-#include "examples/ablation/srb_kinematics_planner.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
 #include "systems/planners/full_body_planner.h"
+#include "systems/planners/manual_timing_planner.h"
+#include "systems/planners/srb_kinematics_planner.h"
 #include "systems/plant/a1_plant.h"
 #include "test/support/cli_runner.h"
 

@@ -1,4 +1,4 @@
-#include "examples/ablation/ablation.h"
+#include "apps/ablation/ablation.h"
 #include "framework/math/format_fixed.h"
 #include "systems/pipeline/jump_outcome_json.h"
 
@@ -13,9 +13,6 @@
 
 #include <nlopt.hpp>
 
-#include "examples/ablation/manual_timing_planner.h"
-#include "examples/ablation/posture_pd_controller.h"
-#include "examples/ablation/srb_kinematics_planner.h"
 #include "framework/core/diagram_builder.h"
 #include "framework/math/so3.h"
 #include "framework/primitives/constant_value_source.h"
@@ -24,7 +21,10 @@
 #include "optimization/jump_task/task_terrain.h"
 #include "optimization/nlp/nlopt_solver.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
+#include "systems/controllers/posture_pd_controller.h"
 #include "systems/planners/full_body_planner.h"
+#include "systems/planners/manual_timing_planner.h"
+#include "systems/planners/srb_kinematics_planner.h"
 #include "systems/plant/a1_plant.h"
 #include "systems/plant/plant_integrator.h"
 

@@ -1,4 +1,4 @@
-#include "examples/cli/run_command.h"
+#include "apps/caper/run_command.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "examples/cli/jump_run.h"
+#include "apps/run_folder/jump_run.h"
 #include "optimization/jump_task/jump_task_validator.h"
 #include "report/report.h"
 

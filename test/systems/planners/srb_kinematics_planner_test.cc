@@ -1,8 +1,8 @@
-// The SRB + kinematics baseline (examples/ablation/srb_kinematics_planner.h) on hand-made SRB
+// The SRB + kinematics baseline (systems/planners/srb_kinematics_planner.h) on hand-made SRB
 // plans of the spin hop's schedule (0.4 s on four legs, 0.2 s flight): what it fills in the joint
 // plan, the push-off allowance, and its errors. No optimization runs here.
 
-#include "examples/ablation/srb_kinematics_planner.h"
+#include "systems/planners/srb_kinematics_planner.h"
 
 #include <cmath>
 #include <functional>
@@ -19,7 +19,7 @@
 #include "optimization/jump_task/jump_task_loader.h"
 #include "systems/controllers/leg_kinematics.h"
 
-namespace caper::ablation {
+namespace caper {
 namespace {
 
 const std::vector<std::string> kFeet = {"FR_foot", "FL_foot", "RR_foot", "RL_foot"};
@@ -225,4 +225,4 @@ TEST(SrbKinematicsPlanner, RefusesAFailedOrMismatchedSrbPlanNamingThePort) {
 }
 
 }  // namespace
-}  // namespace caper::ablation
+}  // namespace caper

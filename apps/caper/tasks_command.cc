@@ -1,4 +1,4 @@
-#include "examples/cli/tasks_command.h"
+#include "apps/caper/tasks_command.h"
 
 #include <algorithm>
 #include <iostream>

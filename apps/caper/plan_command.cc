@@ -1,4 +1,4 @@
-#include "examples/cli/plan_command.h"
+#include "apps/caper/plan_command.h"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "examples/cli/jump_run.h"
+#include "apps/run_folder/jump_run.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
 

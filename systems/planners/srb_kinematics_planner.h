@@ -10,7 +10,7 @@
 #include "optimization/srb_timing/srb_plan.h"
 #include "systems/planners/full_body_planner.h"
 
-namespace caper::ablation {
+namespace caper {
 
 /// Settings of the SRB + kinematics baseline. FromFullBody takes the knot step, the pre-landing
 /// segment and Remark 4's landing extension from the full-body planner's options, so that the
@@ -116,4 +116,4 @@ class SrbKinematicsPlanner final : public LeafSystem {
   SrbKinematicsPlannerOptions options_;
 };
 
-}  // namespace caper::ablation
+}  // namespace caper

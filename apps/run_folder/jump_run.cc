@@ -1,4 +1,4 @@
-#include "examples/cli/jump_run.h"
+#include "apps/run_folder/jump_run.h"
 
 #include <algorithm>
 #include <cstdio>

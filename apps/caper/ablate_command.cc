@@ -1,13 +1,13 @@
-#include "examples/cli/ablate_command.h"
+#include "apps/caper/ablate_command.h"
 
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 
-#include "examples/ablation/ablation.h"
-#include "examples/cli/jump_run.h"
-#include "examples/cli/run_command.h"
+#include "apps/ablation/ablation.h"
+#include "apps/caper/run_command.h"
+#include "apps/run_folder/jump_run.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
 
 namespace caper::cli {

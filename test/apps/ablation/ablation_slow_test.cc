@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "examples/ablation/ablation.h"
+#include "apps/ablation/ablation.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
 
