@@ -17,7 +17,8 @@ add_executable(bench_full_body bench_full_body.cc)
 target_link_libraries(bench_full_body PRIVATE caper_optimization)
 caper_set_warnings(bench_full_body)
 
-# Landing capacity of the A1's legs against an impact speed (issue #6, the double backflip).
+# Landing capacity of the A1's legs against an impact speed (benchmarks/RESULTS.md, "The double
+# backflip's landing").
 add_executable(landing_capacity landing_capacity.cc)
 target_link_libraries(landing_capacity PRIVATE caper_models)
 caper_set_warnings(landing_capacity)

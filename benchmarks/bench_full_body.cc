@@ -1,7 +1,7 @@
 // The full-body optimization (problem (5)) on the shipped tasks, referenced from their SRB plans:
 // solve time split into first derivatives, Hessians and values (constraints and costs) and the
 // rest (Ipopt's linear algebra, L-BFGS), iterations, time per iteration, peak torque and
-// joint speed. Prints a Markdown table (RESULTS.md, "Full-body TO"). A plain timing program: each
+// joint speed. Prints a Markdown table (RESULTS.md, "full-body TO"). A plain timing program: each
 // solve runs once.
 //
 //   bench_full_body [--dt SECONDS] [--cap SECONDS] [--max-iterations N] [--ipopt NAME=VALUE]
@@ -184,8 +184,8 @@ int Run(int argc, char** argv) {
       std::fflush(stdout);
       continue;
     }
-    // Process CPU time next to the wall time: on the shared machine the wall time depends on the
-    // load of others' builds.
+    // Process CPU time next to the wall time: on a shared machine the wall time depends on what
+    // else runs.
     const std::clock_t cpu_start = std::clock();
     const caper::opt::FullBodyResult r = caper::opt::SolveFullBody(
         task, caper::opt::FullBodyReference::FromSrbPlan(srb, a1.foot_radius), options);

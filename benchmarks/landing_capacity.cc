@@ -1,5 +1,6 @@
 // What the A1's legs can absorb at touchdown, against what a landing at a given speed needs
-// (issue #6: the double backflip off 2 m meets the ground at about 6.5 m/s).
+// (the double backflip off 2 m meets the ground at about 6.5 m/s; benchmarks/RESULTS.md, "The
+// double backflip's landing").
 //
 // Model: the A1 of data/robots/a1/a1.urdf with its base fixed; one leg in the family of poses with
 // the foot under the thigh joint (hip 0, thigh α, calf −2α: thigh and calf are both 0.2 m long),

@@ -20,14 +20,15 @@ endfunction()
 # caper_compile_in_batches(TARGET): compiles the target's .cc files CAPER_BATCH_SIZE at a time,
 # each batch one generated file that includes them (a unity build). A cold build spends most of
 # its time parsing Eigen, GoogleTest and CLI11 and instantiating the same Eigen expressions in
-# every file; a batch does that once (from nothing, with the GCC heap parameters of
-# CMakeLists.txt: 2511 -> 1360 compiler-s; RESULTS.md). CMake's own UNITY_BUILD writes absolute
-# paths into its batch files, so a clone in another folder misses ccache on every unit; these
-# include paths relative to the source root (on the include path, and relative on the command
-# line through CCACHE_BASEDIR), so clones share hits. Batches follow the order of the target's
-# sources, so adding a file regroups the batches after it (they recompile once); batches per
-# folder would keep that local but double the units. Files with SKIP_UNITY_BUILD_INCLUSION (the
-# heavy ones, which then compile beside the batches) and generated files compile alone.
+# every file; a batch does that once (with the GCC heap parameters of CMakeLists.txt, about half
+# the compiler time of a cold build; benchmarks/RESULTS.md, "The default test run"). CMake's own
+# UNITY_BUILD writes absolute paths into its batch files, so a clone in another folder misses
+# ccache on every unit; these include paths relative to the source root (on the include path, and
+# relative on the command line through CCACHE_BASEDIR), so clones share hits. Batches follow the
+# order of the target's sources, so adding a file regroups the batches after it (they recompile
+# once); batches per folder would keep that local but double the units. Files with
+# SKIP_UNITY_BUILD_INCLUSION (the heavy ones, which then compile beside the batches) and generated
+# files compile alone.
 # -DCAPER_BATCH_SIZE=1 compiles every file alone, so that editing one file recompiles only it;
 # every file must still compile that way.
 set(CAPER_BATCH_SIZE 8 CACHE STRING "Source files per compiled batch (1: each file alone)")
@@ -85,27 +86,55 @@ function(caper_compile_in_batches target)
   set_property(TARGET ${target} PROPERTY SOURCES ${kept} ${written})
 endfunction()
 
-# caper_add_library(NAME DIRS dirs... [DEPS targets...]): one library from every .cc below DIRS
-# (header-only while there is none). Sources are globbed with CONFIGURE_DEPENDS so that a new file in
-# a layer's folder is picked up without editing the build: the folder is the unit that matters.
+# caper_add_library(NAME DIRS dirs... [DEPS targets...] [PRIVATE_DEPS targets...]): one library
+# from every .cc below DIRS (header-only while there is none), installed and exported as
+# caper::<NAME without the caper_ prefix>. DEPS are public (their headers appear in this library's
+# headers), PRIVATE_DEPS only linked: a shared library hides them from its users, so the package
+# need not find them. Sources are globbed with CONFIGURE_DEPENDS so that a new file in a layer's
+# folder is picked up without editing the build: the folder is the unit that matters.
 function(caper_add_library name)
-  cmake_parse_arguments(ARG "" "" "DIRS;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DIRS;DEPS;PRIVATE_DEPS" ${ARGN})
   set(sources "")
   foreach(dir ${ARG_DIRS})
     file(GLOB_RECURSE found CONFIGURE_DEPENDS ${dir}/*.cc)
     list(APPEND sources ${found})
   endforeach()
+  set(includes $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CAPER_INCLUDE_INSTALL_DIR}>)
   if(sources)
     add_library(${name} ${sources})
-    target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-    target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+    target_include_directories(${name} PUBLIC ${includes})
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+    target_compile_features(${name} PUBLIC cxx_std_20)
     caper_set_warnings(${name})
     caper_compile_in_batches(${name})
   else()
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+    target_include_directories(${name} INTERFACE ${includes})
     target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+    target_compile_features(${name} INTERFACE cxx_std_20)
   endif()
+  caper_install_library(${name})
+endfunction()
+
+# caper_install_library(NAME [DESTINATION libdir]): installs a library into the export set of the
+# caper package as caper::<NAME without caper_>, with an alias of that name for in-tree users
+# (the examples link caper::caper whether they are built here or against an install).
+function(caper_install_library name)
+  cmake_parse_arguments(ARG "" "DESTINATION" "" ${ARGN})
+  if(NOT ARG_DESTINATION)
+    set(ARG_DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
+  string(REGEX REPLACE "^caper_" "" export_name ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${export_name})
+  get_target_property(type ${name} TYPE)
+  if(NOT type STREQUAL "INTERFACE_LIBRARY")
+    # Found beside itself, and libhsl.so in lib/caper: relative, so the installed tree can move.
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN;$ORIGIN/caper")
+  endif()
+  add_library(caper::${export_name} ALIAS ${name})
+  install(TARGETS ${name} EXPORT caperTargets
+          LIBRARY DESTINATION ${ARG_DESTINATION} ARCHIVE DESTINATION ${ARG_DESTINATION}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
 # caper_add_tests(NAME DIRS dirs... [DEPS targets...]): the files DIRS/*_test.cc become the test
@@ -143,8 +172,8 @@ function(caper_add_tests name)
     caper_set_warnings(${exe})
     # Test code compiles at -O1 in Release: what is tested is the libraries' code, compiled -O3
     # and linked in (templates a test unit instantiates itself may run at -O1 there; the CLI and
-    # the benchmarks stay -O3). The 377 default tests run as fast either way (99-109 s against
-    # 103-110 s), and a cold build spends 446 instead of 636 compiler-s on them (RESULTS.md).
+    # the benchmarks stay -O3). The default tests run as fast either way, and a cold build
+    # spends ~30 % less compiler time on them (benchmarks/RESULTS.md, "The default test run").
     target_compile_options(${exe} PRIVATE $<$<CONFIG:Release>:-O1>)
     caper_compile_in_batches(${exe})
     gtest_discover_tests(${exe} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)

@@ -52,9 +52,12 @@ configure_file(${web_src}/test/browser_check.mjs ${web_bin}/browser_check.mjs CO
 
 file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(caper_report ${report_sources} ${assets_cc})
-target_include_directories(caper_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(caper_report PUBLIC caper_models PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(caper_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                               $<INSTALL_INTERFACE:${CAPER_INCLUDE_INSTALL_DIR}>)
+target_link_libraries(caper_report PUBLIC caper_models nlohmann_json::nlohmann_json)
+target_compile_features(caper_report PUBLIC cxx_std_20)
 caper_set_warnings(caper_report)
 caper_compile_in_batches(caper_report)
+caper_install_library(caper_report)
 # Where the test finds node_modules and browser_check.mjs.
 set(CAPER_REPORT_WEB_DIR ${web_bin} CACHE INTERNAL "build-tree folder of the report's npm packages")

@@ -1,9 +1,9 @@
 # One test executable per layer (and one for its slow tests); see caper_add_tests.
 caper_add_tests(math_tests DIRS framework/math DEPS caper_math)
 caper_add_tests(framework_tests DIRS framework/core framework/primitives framework/simulator
-                DEPS caper_framework caper_example_msd)
+                DEPS caper_framework mass_spring_damper_blocks)
 caper_add_tests(models_tests DIRS models/multibody models/srb models/contact models/a1
-                DEPS caper_models caper_framework)
+                DEPS caper_models caper_framework caper_urdfdom)
 caper_add_tests(optimization_tests DIRS optimization/nlp optimization/linear_solver optimization/qp
                 optimization/srb_timing optimization/full_body optimization/jump_task
                 optimization/plan_io
@@ -42,3 +42,10 @@ foreach(target apps_tests apps_tests_slow)
   target_compile_definitions(${target} PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")
   target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
 endforeach()
+
+# The installed package: installed, moved, and two examples built on their own against it.
+add_test(NAME PackageTest.InstallMoveAndBuildTheExamples
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${CMAKE_GENERATOR})
+set_tests_properties(PackageTest.InstallMoveAndBuildTheExamples PROPERTIES LABELS package
+                     TIMEOUT 600)

@@ -7,3 +7,4 @@ target_link_libraries(caper PRIVATE caper_run_folder caper_ablation caper_report
 caper_set_warnings(caper)
 # Every command includes CLI11 (header-only, ~14 s a file to compile): one batch parses it once.
 caper_compile_in_batches(caper)
+install(TARGETS caper RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

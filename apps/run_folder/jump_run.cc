@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "framework/common/find_resource.h"
 #include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/urdf_parser.h"
@@ -151,6 +152,9 @@ int RunGuarded(const char* command, const std::function<int()>& body) {
   try {
     return body();
   } catch (const BadInput& e) {
+    std::fprintf(stderr, "caper %s: %s\n", command, one_line(e.what()).c_str());
+    return 2;
+  } catch (const ResourceNotFound& e) {  // a broken install: which path was looked in
     std::fprintf(stderr, "caper %s: %s\n", command, one_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {

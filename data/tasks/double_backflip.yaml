@@ -20,7 +20,7 @@ schedule:
   - {name: four_legs, feet: [FR, FL, RR, RL], knots: 25, duration: [0.3, 0.8], initial: 0.5}
   # Two-leg phases at most 0.4 s: the trunk's rotation about the line through the two
   # stance feet is unactuated there, so the closed loop drifts from the plan the longer it lasts
-  # (the barrel roll at 0.5 s lagged and fell; RESULTS.md).
+  # (the barrel roll at 0.5 s lagged and fell; RESULTS.md, "The pipeline in closed loop").
   - {name: rear_legs, feet: [RR, RL], knots: 17, duration: [0.15, 0.4], initial: 0.3}
   - {name: flight, feet: [], knots: 35, duration: [0.4, 1.0], initial: 0.7}
 total_time: [1.0, 2.4]
@@ -39,7 +39,8 @@ full_body:
   pre_landing_knots: 30  # a: at 5 ms knots the last 0.15 s
   # As the double barrel roll: at 10 ms with (4) as RNEA the closed loop catches the box at
   # 1.80 s, mid-flip; at 5 ms with the momentum transcription it completes both flips and meets
-  # the ground at the plan's end, the landing RESULTS.md shows to be beyond the A1's legs. (The
-  # momentum transcription at 10 ms does not converge in 1000 iterations.)
+  # the ground at the plan's end, the landing RESULTS.md ("The double backflip's landing") shows
+  # to be beyond the A1's legs. (The momentum transcription at 10 ms does not converge in 1000
+  # iterations.)
   dt: 0.005
   momentum_transcription: true

@@ -5,7 +5,8 @@
 # robot rolls over. It lands on the ground at -y, 0.6 m beyond the box's right edge (y = -0.2 m):
 # the start feet (y = +-0.13) are on the box, the landing feet are not. (The paper gives no
 # distance. With the full-body settings below, 0.5 and 0.6 m beyond the edge land in closed loop,
-# 0.3 and 0.4 m do not: the feet sweep past the box's corner mid-flip. RESULTS.md.)
+# 0.3 and 0.4 m do not: the feet sweep past the box's corner mid-flip. RESULTS.md, "The pipeline
+# in closed loop".)
 # Schedule (§IV-A): four legs, right legs, flight. Paper's optimal timings: 0.52, 0.34, 0.55 s.
 # Positions are of the whole-body COM (m), world frame, z up; the COM stands 0.27 m above the
 # surface under the feet at the start and at landing. Rotations are unwrapped rotation vectors in
@@ -24,7 +25,7 @@ schedule:
   - {name: four_legs, feet: [FR, FL, RR, RL], knots: 26, duration: [0.3, 0.8], initial: 0.5}
   # Two-leg phases at most 0.4 s: the trunk's rotation about the line through the two
   # stance feet is unactuated there, so the closed loop drifts from the plan the longer it lasts
-  # (the barrel roll at 0.5 s lagged and fell; RESULTS.md).
+  # (the barrel roll at 0.5 s lagged and fell; RESULTS.md, "The pipeline in closed loop").
   - {name: right_legs, feet: [FR, RR], knots: 17, duration: [0.15, 0.4], initial: 0.3}
   - {name: flight, feet: [], knots: 28, duration: [0.3, 0.9], initial: 0.55}
 total_time: [0.9, 2.2]
@@ -46,6 +47,7 @@ full_body:
   # double barrel roll's sideways impulse"), and the closed loop under-rotates by ~50° and lands
   # on its side; with the momentum-balance transcription at 5 ms knots it lands.
   dt: 0.005
-  # Faster and looser (RESULTS.md, session 6): dt: 0.01 with phase_dt: {right_legs: 0.005} and
-  # pre_landing_knots: 13 solves in 56 % of the time (213 knots) and lands 0.087 m off the target.
+  # Faster and looser (RESULTS.md, "The pipeline in closed loop", "Knot steps per phase"): dt: 0.01
+  # with phase_dt: {right_legs: 0.005} and pre_landing_knots: 13 solves in 56 % of the time (213
+  # knots) and lands 0.087 m off the target; the uniform 5 ms keeps the margin to the 0.1 m test.
   momentum_transcription: true

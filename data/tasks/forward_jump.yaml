@@ -16,7 +16,7 @@ schedule:
   - {name: four_legs, feet: [FR, FL, RR, RL], knots: 25, duration: [0.3, 0.8], initial: 0.5}
   # Two-leg phases at most 0.4 s: the trunk's rotation about the line through the two
   # stance feet is unactuated there, so the closed loop drifts from the plan the longer it lasts
-  # (the barrel roll at 0.5 s lagged and fell; RESULTS.md).
+  # (the barrel roll at 0.5 s lagged and fell; RESULTS.md, "The pipeline in closed loop").
   - {name: rear_legs, feet: [RR, RL], knots: 15, duration: [0.15, 0.4], initial: 0.3}
   - {name: flight, feet: [], knots: 15, duration: [0.15, 0.6], initial: 0.3}
 total_time: [0.6, 1.9]

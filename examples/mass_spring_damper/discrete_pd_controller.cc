@@ -1,4 +1,4 @@
-#include "examples/mass_spring_damper/discrete_pd_controller.h"
+#include "discrete_pd_controller.h"
 
 namespace caper::examples {
 

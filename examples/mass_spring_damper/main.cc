@@ -5,9 +5,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "examples/mass_spring_damper/mass_spring_damper_diagram.h"
 #include "framework/primitives/vector_log_sink.h"
 #include "framework/simulator/simulator.h"
+#include "mass_spring_damper_diagram.h"
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;

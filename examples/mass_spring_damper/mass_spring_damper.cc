@@ -1,4 +1,4 @@
-#include "examples/mass_spring_damper/mass_spring_damper.h"
+#include "mass_spring_damper.h"
 
 #include <stdexcept>
 

@@ -1,10 +1,10 @@
-#include "examples/mass_spring_damper/mass_spring_damper_diagram.h"
+#include "mass_spring_damper_diagram.h"
 
-#include "examples/mass_spring_damper/discrete_pd_controller.h"
-#include "examples/mass_spring_damper/mass_spring_damper.h"
+#include "discrete_pd_controller.h"
 #include "framework/core/diagram_builder.h"
 #include "framework/primitives/constant_vector_source.h"
 #include "framework/primitives/vector_log_sink.h"
+#include "mass_spring_damper.h"
 
 namespace caper::examples {
 

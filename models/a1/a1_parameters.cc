@@ -4,9 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#ifndef CAPER_A1_URDF_PATH
-#error "CAPER_A1_URDF_PATH must be defined by the build (models/CMakeLists.txt)"
-#endif
+#include "framework/common/find_resource.h"
 
 namespace caper::a1 {
 namespace {
@@ -79,6 +77,6 @@ std::array<std::string, A1Parameters::kNumJoints> A1Parameters::JointNames() con
   return names;
 }
 
-std::string A1UrdfPath() { return CAPER_A1_URDF_PATH; }
+std::string A1UrdfPath() { return FindResource("robots/a1/a1.urdf"); }
 
 }  // namespace caper::a1

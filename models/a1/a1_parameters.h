@@ -100,7 +100,8 @@ struct A1Parameters {
   std::array<std::string, kNumJoints> JointNames() const;
 };
 
-// Absolute path of data/robots/a1/a1.urdf in the source tree.
+// The path of the A1's URDF (data/robots/a1/a1.urdf) in caper's data folder
+// (framework/common/find_resource.h). Throws caper::ResourceNotFound if it is missing.
 std::string A1UrdfPath();
 
 }  // namespace caper::a1

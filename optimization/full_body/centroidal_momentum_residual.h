@@ -6,11 +6,12 @@
 //   (h(q_{k+1}, v_{k+1}) − h(q_k, v_k)) / dt − [m g; 0] − Σ_s [F_s; (p_s(q_k) − c(q_k)) × F_s] = 0.
 // The six base rows of the RNEA equal ḣ in the continuum, so this is (4) again as dt → 0. At
 // dt = 10 ms the RNEA rows, which evaluate the velocity products at (q_k, v_k) alone, let a flip's
-// last push (the roll rate 5 -> 17 rad/s in 40 ms, the legs at 21 rad/s) keep the double barrel
+// last push (the roll rate 5 to 17 rad/s in 40 ms, the legs at 21 rad/s) keep the double barrel
 // roll's sideways momentum through 1.8 N·s of its own lateral push and gain 8 % of roll momentum
-// in free flight, which the plant then did not do (benchmarks/RESULTS.md). Differencing h itself
-// is exact for any motion between the knots: only the contact impulse is approximated (F_s held
-// over the interval, its arm at q_k), and in flight the momentum is conserved exactly at the knots.
+// in free flight, which the plant does not do (benchmarks/RESULTS.md, "The double barrel roll's
+// sideways impulse"). Differencing h itself is exact for any motion between the knots: only the
+// contact impulse is approximated (F_s held over the interval, its arm at q_k), and in flight the
+// momentum is conserved exactly at the knots.
 // KnotMomentum: h at one knot (CentroidalMomentumConstraint differences it). ContactWrench:
 // inputs [x_k; F_s] (21), output the wrench [F; (p_s − c) × F], with p_s the foot frame's origin
 // (where the RNEA rows apply F_s too).

@@ -26,21 +26,18 @@ enum class FullBodyBaseDynamics {
   /// The RNEA's base rows at (q_k, v_k, a_k), as the joint rows (the default).
   kNewtonEuler,
   /// The centroidal momentum balance over each interval (centroidal_momentum_residual.h): exact
-  /// momentum conservation in flight at the knots. Measured with world_frame_step on all eight
-  /// jumps (benchmarks/RESULTS.md, "The double barrel roll's sideways impulse"): the plans'
-  /// momentum is what the plant then has (double barrel roll at lift-off: sideways 2 % off instead
-  /// of 50 %), but fewer jumps land (5 of 8 against 6), the double backflip does not converge in
-  /// 1000 iterations, and the derivatives cost ~3x (lateral_jump: 32 against 11 ms per
-  /// iteration). Not the default.
+  /// momentum conservation in flight at the knots, so the plant then has the plan's momentum. Not
+  /// the default: at 10 ms knots, with world_frame_step, fewer of the eight jumps land, the double
+  /// backflip does not converge and the derivatives cost more (benchmarks/RESULTS.md, "The double
+  /// barrel roll's sideways impulse"); the double flips' tasks ask for it at 5 ms knots.
   kMomentumBalance,
 };
 
 /// Typical magnitudes of the full-body decision variables (VariableSet::SetScale): Ipopt then
 /// steps in, and builds its L-BFGS model of, the variables divided by these. Unscaled, a force
 /// of ~100 N and a joint angle of ~1 rad look alike to the initial L-BFGS matrix σI, and most
-/// iterations go to learning the difference. Measured (RESULTS.md, "Variable scaling"): all ones
-/// against these, Ipopt iterations lateral_jump 154 -> 52, forward_jump 290 -> 80,
-/// spin_jump_90 345 -> 155, barrel_roll 513 -> 130.
+/// iterations go to learning the difference. These need 2-4x fewer Ipopt iterations than all
+/// ones on the paper's jumps (benchmarks/RESULTS.md, "Variable scaling").
 struct FullBodyVariableScales {
   double configuration = 1.0;  // rad, m
   double velocity = 10.0;      // rad/s, m/s
@@ -66,25 +63,25 @@ struct FullBodyOptions {
     // No bound relaxation: Ipopt's default (1e-8 relative) lets joint speeds sit just past their
     // limits, and projecting them back at the end broke (4) by 1e-6 N·m (measured).
     s.double_options["bound_relax_factor"] = 0.0;
-    // Measured on lateral_jump (51 knots, CPU s; RESULTS.md): MUMPS's automatic ordering picks
-    // AMF here, AMD (0) makes the factorizations cheaper (15.9 -> 12.8 s, 162 -> 171 iterations),
-    // and the probing mu oracle spends fewer solves per iteration than the quality function that
-    // limited-memory runs default to (12.8 -> 11.1-11.7 s, 159 iterations). Tried and not kept:
-    // L-BFGS history 3 (232 it.) or 12 (restoration failed), SR1 (604 it.), no NLP scaling
-    // (196 it.), single-threaded OpenBLAS (no change).
+    // AMD ordering (0): cheaper factorizations on these banded KKT systems than the AMF that
+    // MUMPS's automatic choice picks, and than METIS, PORD or SCOTCH. The probing mu oracle spends
+    // fewer solves per iteration than the quality function limited-memory runs default to. Other
+    // L-BFGS histories, SR1 and no NLP scaling did worse (benchmarks/RESULTS.md, "Speed at
+    // dt = 10 ms" and "Variable scaling").
     s.int_options["mumps_pivot_order"] = 0;
     s.string_options["mu_oracle"] = "probing";
-    // L-BFGS polishes the dual infeasibility for the last ~70 of 159 iterations with the
-    // objective fixed to 7 digits: stop once it changes by < 1e-7 (relative) over 5 iterations
-    // with the constraints still within 5e-7 (lateral_jump: 159 -> 113 it., 11.1 -> 7.8 s CPU,
-    // objective 9.052982 both, violation 9e-8).
+    // L-BFGS spends its last iterations polishing the dual infeasibility with the objective
+    // fixed to 7 digits: stop once it changes by < 1e-7 (relative) over 5 iterations with the
+    // constraints still within 5e-7. The same optimum in fewer iterations (benchmarks/RESULTS.md,
+    // "Speed at dt = 10 ms").
     s.double_options["acceptable_tol"] = 1e-2;
     s.double_options["acceptable_constr_viol_tol"] = 0.5 * s.constraint_tolerance;
     s.double_options["acceptable_compl_inf_tol"] = 1e-6;
     s.double_options["acceptable_obj_change_tol"] = 1e-7;
     s.int_options["acceptable_iter"] = 5;
-    // The blocks on every core (Program::SetEvaluationThreads): barrel roll on the 2-core AMD
-    // EPYC VM, interleaved, 1.7-1.8 -> 1.1-1.2 s of derivatives and 7.6-8.0 -> 7.2 s of solve.
+    // The blocks on every core (Program::SetEvaluationThreads): the derivatives are independent
+    // per block, and two cores take about a third off their wall time (benchmarks/RESULTS.md,
+    // "full-body TO").
     s.evaluation_threads = 0;
     return s;
   }();
@@ -102,10 +99,9 @@ struct FullBodyOptions {
   bool task_transcription = true;
   /// With kLegInverseKinematics: the stance forces from the reference's SRB forces (when it has
   /// them; in the friction pyramid and the normal-force bounds) and τ = −J_legᵀ F for the stance
-  /// legs, instead of the weight share and τ = 0. Measured (Ipopt iterations, CPU s on the loaded
-  /// 2-core machine) against kFinalJoints: lateral_jump 172 -> 154 (11.4 -> 10.3 s), forward_jump
-  /// 244 -> 290 (25.9 -> 30.9 s), spin_jump_90 477 -> 345 (76.6 -> 55.5 s), objectives within
-  /// 0.05 %; with the IK joints only (this off): 198, 218, 477 (15.1, 25.2, 79.3 s).
+  /// legs, instead of the weight share and τ = 0. Fewer iterations over the paper's jumps in all
+  /// than kFinalJoints or the IK joints alone (this off), though not on every jump, and the same
+  /// optima (benchmarks/RESULTS.md, "Initial guess from the SRB reference by leg IK").
   bool initial_forces_from_reference = true;
   bool voltage_envelope = false;        // the actuator's voltage band (a1::ActuatorModel)
   bool clearance = true;                // link clearance from the terrain

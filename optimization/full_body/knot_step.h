@@ -17,10 +17,11 @@
 // so a body spinning at ω gains ~(ω dt)²/2 of its momentum per step in the wrong direction, and
 // the SE(3) exponential bends the step by ω dt/2 (0.1 rad at the double flips' 20 rad/s). With
 // the world-frame step a rigid body in free fall follows u_{k+1} = u_k + g dt,
-// p_{k+1} = p_k + u_{k+1} dt exactly, whatever it spins. Measured on the double barrel roll
-// (benchmarks/RESULTS.md): alone it leaves most of the plan's momentum drift in flight (the legs'
-// velocity products, evaluated at knot k only, remain); with the momentum-balance base rows
-// (centroidal_momentum_residual.h) the drift is gone. Both are options, off by default.
+// p_{k+1} = p_k + u_{k+1} dt exactly, whatever it spins. On the double barrel roll
+// (benchmarks/RESULTS.md, "The double barrel roll's sideways impulse") it alone leaves most of
+// the plan's momentum drift in flight (the legs' velocity products, evaluated at knot k only,
+// remain); with the momentum-balance base rows (centroidal_momentum_residual.h) the drift is
+// gone. Both are options, off by default.
 
 #include <Eigen/Core>
 

@@ -13,11 +13,8 @@
 #include <tuple>
 #include <utility>
 
+#include "framework/common/find_resource.h"
 #include "optimization/jump_task/jump_task_validator.h"
-
-#ifndef CAPER_TASKS_DIR
-#error "CAPER_TASKS_DIR must be defined (optimization/CMakeLists.txt)"
-#endif
 
 namespace caper::opt {
 namespace {
@@ -318,7 +315,7 @@ YAML::Mark MarkOf(const YAML::Node& root, const std::string& key) {
   return mark;
 }
 
-std::string TasksDir() { return CAPER_TASKS_DIR; }
+std::string TasksDir() { return FindResource("tasks"); }
 
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string out;

@@ -42,7 +42,8 @@ JumpTask ParseJumpTask(const std::string& yaml_text, const std::string& source_n
 /// Reads and parses the YAML file at `path`.
 JumpTask LoadJumpTask(const std::string& path);
 
-/// The names of the tasks shipped in data/tasks (file stems, sorted).
+/// The names of the tasks shipped in data/tasks (file stems, sorted), as installed in the data
+/// folder (framework/common/find_resource.h). Throws caper::ResourceNotFound if it is missing.
 std::vector<std::string> BuiltinTaskNames();
 
 /// The path of built-in task `name`; throws std::invalid_argument listing the names if unknown.

@@ -8,11 +8,10 @@ namespace caper::opt {
 /// ones and faulting them in.
 ///
 /// Why: MUMPS allocates its factor workspace at every factorization and frees it after the next,
-/// and blocks that large come from mmap, so every factorization paid the kernel for zeroed pages.
-/// (glibc's dynamic mmap threshold stops at 32 MiB.) Measured on the double barrel roll (349
-/// knots, 40 Ipopt iterations, AMD EPYC VM, interleaved): the factorizations took 10.5 s of
-/// wall, 3.0 s of it system time, and 4.2 s with the pages kept; the 40 iterations 21.3 s and
-/// 10.9-11.1 s.
+/// and blocks that large come from mmap, so every factorization pays the kernel for zeroed pages.
+/// (glibc's dynamic mmap threshold stops at 32 MiB.) On the double barrel roll those pages cost
+/// more than half of the factorization time (benchmarks/RESULTS.md, "full-body TO", "The
+/// factorizations' memory").
 ///
 /// Process-wide settings, counted: the first scope sets them, the last one to end restores
 /// glibc's compiled-in defaults (mmap above the threshold, the 128 KiB trim threshold) and

@@ -28,8 +28,9 @@ enum class HessianMode {
 /// called differently.
 enum class IpoptLinearSolver {
   /// Through Ipopt's MA57 interface onto MUMPS (optimization/linear_solver/mumps_ma57_adapter.h):
-  /// every column of a multi-column solve in one MUMPS call. Forward jump, same 80 iterations:
-  /// 12.7-14.7 s against 16.8-20.7 s (benchmarks/RESULTS.md, session 8).
+  /// every column of a multi-column solve in one MUMPS call, which the L-BFGS update's columns
+  /// need: the same iterations in about a quarter less time (benchmarks/RESULTS.md, "MUMPS
+  /// through Ipopt's MA57 interface").
   kMumpsAllColumns,
   /// Ipopt's own MUMPS interface: one MUMPS call per column.
   kMumpsOneColumn,
@@ -52,9 +53,9 @@ struct SolverOptions {
   std::function<bool(const IterationInfo&)> iteration_callback;
   /// Ipopt: run the process's OpenBLAS (MUMPS's BLAS) on one thread (openblas_set_num_threads,
   /// when the loaded BLAS is OpenBLAS). MUMPS's fronts are small on these banded problems, and
-  /// OpenBLAS's second thread mostly spins between calls: measured on the double barrel roll
-  /// (phase_dt, 213 knots, alone on the 2-core VM) 178 CPU-s for a 105 s solve, against 103 CPU-s
-  /// for 104 s on one thread; a second solve or test beside it got the spinning core back.
+  /// OpenBLAS's second thread mostly spins between calls: one thread solves as fast and leaves
+  /// the other core to a second solve or test beside it (benchmarks/RESULTS.md, "The pipeline in
+  /// closed loop", "One BLAS thread").
   bool single_threaded_blas = true;
   /// Ipopt: how MUMPS is called. A pass-through `linear_solver` wins. With kMumpsAllColumns the
   /// pass-through options mumps_pivot_order, mumps_scaling, mumps_permuting_scaling,
@@ -64,7 +65,7 @@ struct SolverOptions {
   /// core). The linear algebra stays on the calling thread.
   int evaluation_threads = 1;
   /// Ipopt: keep the memory each factorization frees for the next (HeapRetentionScope, for the
-  /// solve): double barrel roll, 40 iterations, 10.5 -> 4.2 s of factorization.
+  /// solve), which spares every factorization the kernel's fresh zeroed pages.
   bool retain_factorization_memory = true;
 
   std::map<std::string, std::string> string_options;

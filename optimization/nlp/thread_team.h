@@ -16,8 +16,8 @@ namespace caper::opt {
 ///
 /// Written here rather than taken from OpenMP: libgomp's idle threads spin after every parallel
 /// region (OMP_WAIT_POLICY, which it reads only from the environment), a core taken from
-/// whatever runs beside a solve. Barrel roll, Program on two threads through OpenMP: 8.6-9.0 s
-/// of wall for 11.3-11.7 CPU-s, against 9.9-10.2 CPU-s with OMP_WAIT_POLICY=passive.
+/// whatever runs beside a solve, for no gain in the solve's wall time (benchmarks/RESULTS.md,
+/// "full-body TO").
 ///
 /// ForEach does not allocate. The first exception a task throws is rethrown by ForEach, after
 /// the other tasks have run (also on a team of one). ForEach is not reentrant, and one thread at

@@ -1,7 +1,7 @@
 // The paper's Fig. 4/5 comparison on its own task (label `slow`: two full-body solves of the
-// 0.6 m forward jump, about two minutes on an idle 2-core machine): the paper's manual 550 ms
-// flight keeps the rear legs at their torque limit longer than the optimal timings, and a 100 ms
-// flight gets no plan. Measured figures: benchmarks/RESULTS.md, "Ablations".
+// 0.6 m forward jump, minutes): the paper's manual 550 ms flight keeps the rear legs at their
+// torque limit longer than the optimal timings, and a 100 ms flight gets no plan. Measured
+// figures: benchmarks/RESULTS.md, "Ablations".
 
 #include <string>
 #include <vector>

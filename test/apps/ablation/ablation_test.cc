@@ -1,4 +1,4 @@
-// The ablations of issue #7 (apps/ablation/ablation.h) on the small forward hop
+// The ablations (apps/ablation/ablation.h, beside the paper's §IV-B) on the small forward hop
 // (test/data/forward_hop.yaml), each asserting the direction the physics implies: a too-short
 // flight gets no plan, a longer manual flight saturates the rear legs at least as long as the
 // optimal timings, the integrators agree on the hop's success, friction 1.0 still lands it, and
@@ -62,8 +62,8 @@ TEST(AblationTest, FixedTimingsAndSaturationMeasure) {
 // upper bound, 300 ms) and a flight too short for the legs (30 ms). Full-body solves are capped
 // (Ipopt's max_cpu_time) so that the default run stays short: a capped solve is reported with its
 // status like any failure, and its last iterate's torques are still measured. The too-short
-// flight's solve is capped at 10 s: Ipopt needs about 44 s (2-core Xeon) to call it infeasible,
-// and this test asserts only that the row failed and names the stage.
+// flight's solve is capped at 10 s: Ipopt needs several times that to call it infeasible, and
+// this test asserts only that the row failed and names the stage.
 TEST(AblationTest, TimingManualAgainstOptimal) {
   const opt::JumpTask hop = Hop();
   AblationOptions options;

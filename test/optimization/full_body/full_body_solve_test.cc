@@ -26,9 +26,8 @@ FullBodyOptions ReducedSolveOptions() {
 }
 
 // A reduced problem (dt = 20 ms, 16 intervals): a vertical hop, about 100 Ipopt iterations and
-// 2-4 s from the leg-IK initial guess (it was 410 iterations and 50 s from the joints held at
-// q_N^d, and a slow test then). The optimized trajectory satisfies (4), the integration, and
-// every limit to 1e-6.
+// a few seconds from the leg-IK initial guess, so a default test. The optimized trajectory
+// satisfies (4), the integration, and every limit to 1e-6.
 TEST(FullBodySolveTest, VerticalHopSatisfiesDynamicsAndLimits) {
   const multibody::Model model = A1Model();
   const JumpTask task = HopTask(3);

@@ -238,8 +238,8 @@ TEST(FullBodyTranscriptionTest, ExactHessiansOfEveryBlockMatchFiniteDifferences)
     const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
     ASSERT_TRUE(t.program().HasExactHessian());
     // Steps of 1e-5: the trunk rows (Σ u⁸, large away from the trunk) have Jacobian entries whose
-    // differences at 1e-6 carry ~1e-5 of roundoff (measured: the geometry Hessian's worst
-    // relative error 1.3e-5 at 1e-6, 2e-6 at 1e-5, 2e-4 at 1e-4).
+    // differences at 1e-6 carry ~1e-5 of roundoff, and larger steps truncate more; at 1e-5 the
+    // geometry Hessian's worst relative error is 2e-6.
     const DerivativeCheckReport report = DerivativeChecker(1e-5).Check(t.program(), x);
     std::vector<std::string> with_hessian;
     for (const DerivativeCheckEntry& e : report.entries) {

@@ -18,9 +18,9 @@ SolverOptions QpOptions() {
   // Exact bounds, and no early stop at Ipopt's loose "acceptable" level.
   options.double_options["bound_relax_factor"] = 0.0;
   options.double_options["acceptable_tol"] = 1e-11;
-  // Not Mehrotra's predictor-corrector: on the AMD EPYC VM it took trial 25 (degenerate) to 269
-  // iterations and a "solved" point 2.4e-4 from the optimum, after a roundoff-level difference
-  // in the KKT solves (MUMPS through the MA57 interface; 13 iterations through Ipopt's own).
+  // Not Mehrotra's predictor-corrector: a roundoff-level difference in the KKT solves (MUMPS
+  // through the MA57 interface rather than Ipopt's own, on some CPUs) can take it on the
+  // degenerate trial 25 to hundreds of iterations and a "solved" point 2.4e-4 from the optimum.
   // The monotone default solves all 50 on both paths in at most 19 iterations.
   options.string_options["jac_c_constant"] = "yes";
   options.string_options["jac_d_constant"] = "yes";

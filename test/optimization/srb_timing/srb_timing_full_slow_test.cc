@@ -1,7 +1,7 @@
 // Every shipped task at full size: solves, satisfies its constraints, re-integrates, and the
-// double flips really turn twice. Tens of seconds in all on the 2-core machine (the re-integration
-// by RK4 at 1e-4 s is most of it), so these are slow tests: `scripts/test --all` or `ctest -L slow`
-// runs them; shipped_tasks_test.cc solves the same tasks at half the knots in the default run.
+// double flips really turn twice. Tens of seconds in all (the re-integration by RK4 at 1e-4 s is
+// most of it), so these are slow tests: `scripts/test --all` or `ctest -L slow` runs them;
+// shipped_tasks_test.cc solves the same tasks at half the knots in the default run.
 
 #include <cmath>
 #include <iostream>

@@ -1,6 +1,6 @@
 // The landing controller on the A1 plant (the rig is in landing_drop_rig.h): a level drop, a drop
-// with one foot landing 50 ms before the others, and 5 s of standing still. (The last two belong
-// in a drop_slow_test.cc once caper_add_tests builds *_slow_test.cc files: see the report.)
+// with one foot landing 50 ms before the others, and 5 s of standing still. (The last two could
+// move to a drop_slow_test.cc, which caper_add_tests leaves out of the default run.)
 
 #include <gtest/gtest.h>
 
