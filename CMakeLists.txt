@@ -89,16 +89,19 @@ install(TARGETS caper_package EXPORT caperTargets)
 install(DIRECTORY framework models optimization systems report apps
         DESTINATION ${CAPER_INCLUDE_INSTALL_DIR} FILES_MATCHING PATTERN "*.h"
         PATTERN "web" EXCLUDE)
-install(EXPORT caperTargets NAMESPACE caper:: DESTINATION ${CAPER_CMAKE_INSTALL_DIR})
-include(CMakePackageConfigHelpers)
-configure_package_config_file(cmake/caperConfig.cmake.in
-                              ${PROJECT_BINARY_DIR}/cmake/caperConfig.cmake
-                              INSTALL_DESTINATION ${CAPER_CMAKE_INSTALL_DIR})
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/caperConfigVersion.cmake
-                                 COMPATIBILITY SameMinorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/cmake/caperConfig.cmake
-              ${PROJECT_BINARY_DIR}/cmake/caperConfigVersion.cmake
-        DESTINATION ${CAPER_CMAKE_INSTALL_DIR})
+# The package is the shared libraries': static ones would export their private dependencies too.
+if(BUILD_SHARED_LIBS)
+  install(EXPORT caperTargets NAMESPACE caper:: DESTINATION ${CAPER_CMAKE_INSTALL_DIR})
+  include(CMakePackageConfigHelpers)
+  configure_package_config_file(cmake/caperConfig.cmake.in
+                                ${PROJECT_BINARY_DIR}/cmake/caperConfig.cmake
+                                INSTALL_DESTINATION ${CAPER_CMAKE_INSTALL_DIR})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/caperConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/cmake/caperConfig.cmake
+                ${PROJECT_BINARY_DIR}/cmake/caperConfigVersion.cmake
+          DESTINATION ${CAPER_CMAKE_INSTALL_DIR})
+endif()
 
 add_subdirectory(examples)
 if(CAPER_BUILD_TESTS)

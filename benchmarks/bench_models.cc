@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "models/a1/a1_parameters.h"
 #include "models/multibody/aba.h"
 #include "models/multibody/composite_inertia.h"
 #include "models/multibody/configuration.h"
@@ -22,12 +23,10 @@ namespace {
 
 using namespace caper::multibody;
 
-// The A1 URDF: $CAPER_A1_URDF, else found from this source file's location (the build passes
-// absolute source paths).
+// The A1 URDF: $CAPER_A1_URDF, else the one in caper's data folder.
 std::string A1Path() {
   if (const char* path = std::getenv("CAPER_A1_URDF")) return path;
-  const std::string file = __FILE__;
-  return file.substr(0, file.rfind("/benchmarks/")) + "/data/robots/a1/a1.urdf";
+  return caper::a1::A1UrdfPath();
 }
 
 struct Inputs {

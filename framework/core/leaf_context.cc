@@ -10,6 +10,19 @@ namespace caper {
 LeafContext::LeafContext(const LeafSystem* system, const LeafDependencies* dependencies)
     : Context(system), dependencies_(dependencies) {}
 
+void LeafContext::InitializeScratch(std::vector<std::unique_ptr<AbstractValue>> scratch) {
+  scratch_ = std::move(scratch);
+}
+
+AbstractValue& LeafContext::scratch(int index) const {
+  if (index < 0 || index >= static_cast<int>(scratch_.size())) {
+    throw std::out_of_range("System '" + get_system().get_name() + "': no scratch " +
+                            std::to_string(index) + " (it declares " +
+                            std::to_string(scratch_.size()) + ")");
+  }
+  return *scratch_[index];
+}
+
 void LeafContext::InitializeStorage(Eigen::VectorXd xc, DiscreteValues xd,
                                     std::vector<std::unique_ptr<AbstractValue>> xa,
                                     std::vector<Eigen::VectorXd> numeric_parameters,

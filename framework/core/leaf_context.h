@@ -81,6 +81,10 @@ class LeafContext final : public Context {
     return get_mutable_abstract_parameter(index).get_mutable_value<T>();
   }
 
+  /// The system's per-context scratch `index` (LeafSystem::DeclareScratch): mutable through a
+  /// const context, invalidating nothing. Throws std::out_of_range for a bad index.
+  AbstractValue& scratch(int index) const;
+
   /// How many times output port `port` has been computed in this context (for tests and profiling).
   int64_t output_compute_count(int port) const { return entries_[port].compute_count; }
 
@@ -113,6 +117,7 @@ class LeafContext final : public Context {
                          std::vector<Eigen::VectorXd> numeric_parameters,
                          std::vector<std::unique_ptr<AbstractValue>> abstract_parameters,
                          std::vector<std::unique_ptr<AbstractValue>> output_values, int num_inputs);
+  void InitializeScratch(std::vector<std::unique_ptr<AbstractValue>> scratch);
 
  private:
   enum Source { kTime = 0, kContinuousState, kDiscreteState, kAbstractState, kParameters };
@@ -124,6 +129,7 @@ class LeafContext final : public Context {
   std::vector<Eigen::VectorXd> numeric_parameters_;
   std::vector<std::unique_ptr<AbstractValue>> abstract_parameters_;
   mutable std::vector<CacheEntry> entries_;
+  std::vector<std::unique_ptr<AbstractValue>> scratch_;  // the values are mutable: see scratch()
   std::vector<InputSource> inputs_;
   std::vector<std::unique_ptr<FixedInputPortValue>> owned_fixed_values_;
 };

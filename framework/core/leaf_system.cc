@@ -145,14 +145,16 @@ void LeafSystem::BuildDependencies() const {
 }
 
 std::unique_ptr<Context> LeafSystem::CreateDefaultContext() const {
-  if (!dependencies_) BuildDependencies();
+  std::call_once(dependencies_built_, [this] { BuildDependencies(); });
   auto context = std::make_unique<LeafContext>(this, dependencies_.get());
-  std::vector<std::unique_ptr<AbstractValue>> xa, abstract_parameters, outputs;
+  std::vector<std::unique_ptr<AbstractValue>> xa, abstract_parameters, outputs, scratch;
   for (const auto& v : abstract_state0_) xa.push_back(v->Clone());
   for (const auto& v : abstract_parameters0_) abstract_parameters.push_back(v->Clone());
   for (const auto& v : outputs_model_) outputs.push_back(v->Clone());
+  for (const auto& v : scratch0_) scratch.push_back(v->Clone());
   context->InitializeStorage(xc0_, xd0_, std::move(xa), numeric_parameters0_,
                              std::move(abstract_parameters), std::move(outputs), num_input_ports());
+  context->InitializeScratch(std::move(scratch));
   return context;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -137,6 +138,24 @@ class LeafSystem : public System {
     abstract_parameters0_.push_back(AbstractValue::Make<T>(value));
     return static_cast<int>(abstract_parameters0_.size()) - 1;
   }
+  /// Per-context scratch: a workspace of type T that each context of this system owns (a clone
+  /// of `model`, made when the context is created), for calculations that need preallocated
+  /// buffers (kinematics data, QP matrices). It is not state: nothing reads it across calls, no
+  /// cache depends on it, and writing it invalidates nothing. Because every context has its own,
+  /// one system can be evaluated in two contexts on two threads at once (Drake's cache entries
+  /// serve the same purpose). Returns the index for GetScratch.
+  template <typename T>
+  int DeclareScratch(const T& model) {
+    scratch0_.push_back(AbstractValue::Make<T>(model));
+    return static_cast<int>(scratch0_.size()) - 1;
+  }
+  /// The scratch `index` of `context` (this system's), as a T. Mutable through a const context:
+  /// scratch is the calculation's own. Throws std::logic_error naming both types if it is not a T.
+  template <typename T>
+  T& GetScratch(const Context& context, int index) const {
+    return context.as_leaf().scratch(index).get_mutable_value<T>();
+  }
+
   /// What the time derivatives depend on (default: every source). Narrowing this lets the
   /// simulator skip re-initializing a multistep integrator after updates the dynamics cannot see.
   void DeclareTimeDerivativesPrerequisites(Prerequisites prerequisites);
@@ -226,6 +245,7 @@ class LeafSystem : public System {
   std::vector<std::unique_ptr<AbstractValue>> abstract_state0_;
   std::vector<Eigen::VectorXd> numeric_parameters0_;
   std::vector<std::unique_ptr<AbstractValue>> abstract_parameters0_;
+  std::vector<std::unique_ptr<AbstractValue>> scratch0_;
   std::vector<AbstractCalc> outputs_calc_;
   std::vector<std::unique_ptr<AbstractValue>> outputs_model_;
   std::vector<Prerequisites> outputs_prerequisites_;
@@ -233,7 +253,9 @@ class LeafSystem : public System {
   std::vector<PeriodicEvent> periodic_events_;
   std::vector<LeafEvent> initialization_events_;
   std::vector<LeafEvent> per_step_events_;
-  // Built at the first CreateDefaultContext, after every declaration.
+  // Built at the first CreateDefaultContext, after every declaration (once, even when contexts
+  // are created on several threads).
+  mutable std::once_flag dependencies_built_;
   mutable std::unique_ptr<LeafDependencies> dependencies_;
 };
 

@@ -23,6 +23,7 @@ CartesianPdController::CartesianPdController(const multibody::Model& model,
       "tau_ff", nj,
       [](const Context& c, Eigen::VectorXd* tau) { *tau = c.as_leaf().get_discrete_state(); },
       {DependencyTicket::DiscreteState()});
+  legs_scratch_ = DeclareScratch(legs_);
   DeclarePeriodicDiscreteUpdateEvent(period, 0.0, &CartesianPdController::Update);
 }
 
@@ -33,15 +34,16 @@ void CartesianPdController::Update(const Context& context, DiscreteValues* next)
   const JointStateLayout& layout = legs_.layout();
   const auto qd_j =
       state.segment(layout.num_positions + layout.joint_velocity_offset, layout.num_joints);
-  legs_.Update(state.head(layout.num_positions));
+  LegKinematics& legs = GetScratch<LegKinematics>(context, legs_scratch_);
+  legs.Update(state.head(layout.num_positions));
   Eigen::VectorXd& tau = (*next)[0];
   tau = get_input_port(2).EvalVector(context);
-  for (int foot = 0; foot < legs_.num_feet(); ++foot) {
+  for (int foot = 0; foot < legs.num_feet(); ++foot) {
     const Eigen::Vector3d force =
-        kp_.cwiseProduct(p_des.segment<3>(3 * foot) - legs_.foot_position(foot)) +
-        kd_.cwiseProduct(v_des.segment<3>(3 * foot) - legs_.FootVelocity(foot, qd_j));
-    const Eigen::Matrix3Xd& jacobian = legs_.jacobian(foot);
-    const std::vector<int>& joints = legs_.leg_joints(foot);
+        kp_.cwiseProduct(p_des.segment<3>(3 * foot) - legs.foot_position(foot)) +
+        kd_.cwiseProduct(v_des.segment<3>(3 * foot) - legs.FootVelocity(foot, qd_j));
+    const Eigen::Matrix3Xd& jacobian = legs.jacobian(foot);
+    const std::vector<int>& joints = legs.leg_joints(foot);
     for (int k = 0; k < static_cast<int>(joints.size()); ++k) {
       tau[joints[k]] += jacobian.col(k).dot(force);
     }

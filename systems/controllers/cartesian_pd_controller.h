@@ -23,8 +23,8 @@ namespace caper {
 /// Ports: inputs `foot_pos_des`, `foot_vel_des` (vector, 3·num_feet, in the order of
 /// `foot_frames`), `tau_des` (vector, num_joints), `state` (vector, nq + nv: [q; v] of the model);
 /// output `tau_ff` (vector, num_joints).
-/// Memory: the update does not allocate (mutable kinematics workspace: not thread-safe, one
-/// context at a time).
+/// Memory: the update does not allocate (the kinematics workspace is per-context scratch, so
+/// one controller may run in several contexts at once).
 /// Throws: std::invalid_argument from LegKinematics for feet it cannot resolve, and if a gain
 /// is negative or not finite.
 class CartesianPdController final : public LeafSystem {
@@ -32,11 +32,13 @@ class CartesianPdController final : public LeafSystem {
   CartesianPdController(const multibody::Model& model, const std::vector<std::string>& foot_frames,
                         const Eigen::Vector3d& kp, const Eigen::Vector3d& kd, double period = 1e-3);
 
+  /// The legs (topology and hips; their kinematics workspace is each context's own).
   const LegKinematics& legs() const { return legs_; }
 
  private:
   void Update(const Context& context, DiscreteValues* next) const;
-  mutable LegKinematics legs_;  // workspace
+  LegKinematics legs_;
+  int legs_scratch_ = -1;  // a LegKinematics per context, updated each tick
   Eigen::Vector3d kp_, kd_;
 };
 

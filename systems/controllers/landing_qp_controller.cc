@@ -54,6 +54,21 @@ Eigen::VectorXd SetpointVector(const LandingSetpoint& s) {
 
 }  // namespace
 
+// Everything an update writes besides the discrete state: the kinematics, and one QP, solver
+// (with its warm start) and solution per number of feet in contact (index n − 1).
+struct LandingQpController::Workspace {
+  LegKinematics legs;
+  multibody::Data data;
+  Eigen::VectorXd q;
+  std::vector<int> contacts;
+  std::vector<Eigen::Vector3d> arms;  // p_f,i − p_c (world), per foot
+  std::vector<Eigen::MatrixXd> a, sa;
+  std::vector<opt::DenseQp> qps;
+  std::vector<opt::DenseQpSolver> solvers;
+  std::vector<opt::DenseQpSolution> solutions;
+  Eigen::VectorXd forces;  // 3·num_feet, the solution for the feet in `contacts`
+};
+
 LandingQpParameters::LandingQpParameters()
     : mass(a1::MakeA1SrbModel(a1::A1SrbInertia::kCompositeStanding).mass()),
       inertia(a1::MakeA1SrbModel(a1::A1SrbInertia::kCompositeStanding).inertia()) {
@@ -69,45 +84,12 @@ LandingQpController::LandingQpController(const multibody::Model& model,
                                          const LandingQpParameters& parameters, double period)
     : parameters_(parameters),
       num_feet_(static_cast<int>(foot_frames.size())),
-      legs_(model, foot_frames),
-      data_(legs_.model()),
-      q_(Eigen::VectorXd::Zero(model.nq)),
-      arms_(foot_frames.size(), Eigen::Vector3d::Zero()),
-      forces_(Eigen::VectorXd::Zero(3 * static_cast<int>(foot_frames.size()))) {
+      legs_(model, foot_frames) {
   set_name("landing_qp");
   Validate(parameters_);
   Require(legs_.layout().joint_position_offset == 7,
           "the model needs a floating base (a free joint with a quaternion)");
-  contacts_.reserve(num_feet_);
-  opt::DenseQpSolver::Options options;
-  options.max_iterations = parameters_.qp_max_iterations;
-  for (int n = 1; n <= num_feet_; ++n) {
-    a_.push_back(Eigen::MatrixXd::Zero(6, 3 * n));
-    sa_.push_back(Eigen::MatrixXd::Zero(6, 3 * n));
-    opt::DenseQp qp;
-    qp.Resize(3 * n, 0, 4 * n);
-    const double mu = parameters_.friction_coefficient;
-    for (int i = 0; i < n; ++i) {
-      // ±f_x − μ f_z ≤ 0, ±f_y − μ f_z ≤ 0.
-      for (int axis = 0; axis < 2; ++axis) {
-        for (int sign = 0; sign < 2; ++sign) {
-          const int row = 4 * i + 2 * axis + sign;
-          qp.inequality_matrix(row, 3 * i + axis) = sign == 0 ? 1.0 : -1.0;
-          qp.inequality_matrix(row, 3 * i + 2) = -mu;
-        }
-      }
-      qp.lower[3 * i + 2] = parameters_.min_normal_force;
-      qp.upper[3 * i + 2] = parameters_.max_normal_force;
-    }
-    qps_.push_back(std::move(qp));
-    solvers_.emplace_back(3 * n, 0, 4 * n, options);
-    opt::DenseQpSolution solution;
-    solution.x = Eigen::VectorXd::Zero(3 * n);
-    solution.inequality_multipliers = Eigen::VectorXd::Zero(4 * n);
-    solution.bound_multipliers = Eigen::VectorXd::Zero(3 * n);
-    solution.equality_multipliers = Eigen::VectorXd::Zero(0);
-    solutions_.push_back(std::move(solution));
-  }
+  workspace_ = DeclareScratch(MakeWorkspace());
   const int nj = legs_.num_joints();
   DeclareVectorInputPort("state", legs_.layout().state_size());
   DeclareVectorInputPort("contact", num_feet_);
@@ -136,6 +118,51 @@ LandingQpController::LandingQpController(const multibody::Model& model,
   DeclarePeriodicDiscreteUpdateEvent(period, 0.0, &LandingQpController::Update);
 }
 
+LandingQpController::Workspace LandingQpController::MakeWorkspace() const {
+  Workspace w{legs_,
+              multibody::Data(legs_.model()),
+              Eigen::VectorXd::Zero(legs_.model().nq),
+              {},
+              std::vector<Eigen::Vector3d>(num_feet_, Eigen::Vector3d::Zero()),
+              {},
+              {},
+              {},
+              {},
+              {},
+              Eigen::VectorXd::Zero(3 * num_feet_)};
+  w.contacts.reserve(num_feet_);
+  opt::DenseQpSolver::Options options;
+  options.max_iterations = parameters_.qp_max_iterations;
+  for (int n = 1; n <= num_feet_; ++n) {
+    w.a.push_back(Eigen::MatrixXd::Zero(6, 3 * n));
+    w.sa.push_back(Eigen::MatrixXd::Zero(6, 3 * n));
+    opt::DenseQp qp;
+    qp.Resize(3 * n, 0, 4 * n);
+    const double mu = parameters_.friction_coefficient;
+    for (int i = 0; i < n; ++i) {
+      // ±f_x − μ f_z ≤ 0, ±f_y − μ f_z ≤ 0.
+      for (int axis = 0; axis < 2; ++axis) {
+        for (int sign = 0; sign < 2; ++sign) {
+          const int row = 4 * i + 2 * axis + sign;
+          qp.inequality_matrix(row, 3 * i + axis) = sign == 0 ? 1.0 : -1.0;
+          qp.inequality_matrix(row, 3 * i + 2) = -mu;
+        }
+      }
+      qp.lower[3 * i + 2] = parameters_.min_normal_force;
+      qp.upper[3 * i + 2] = parameters_.max_normal_force;
+    }
+    w.qps.push_back(std::move(qp));
+    w.solvers.emplace_back(3 * n, 0, 4 * n, options);
+    opt::DenseQpSolution solution;
+    solution.x = Eigen::VectorXd::Zero(3 * n);
+    solution.inequality_multipliers = Eigen::VectorXd::Zero(4 * n);
+    solution.bound_multipliers = Eigen::VectorXd::Zero(3 * n);
+    solution.equality_multipliers = Eigen::VectorXd::Zero(0);
+    w.solutions.push_back(std::move(solution));
+  }
+  return w;
+}
+
 LandingSetpoint LandingQpController::GetSetpoint(const Context& context) const {
   const Eigen::VectorXd& s = context.as_leaf().get_numeric_parameter(0);
   return {s[0], s[1], s[2], s[3]};
@@ -145,26 +172,27 @@ void LandingQpController::SetSetpoint(Context* context, const LandingSetpoint& s
   context->as_leaf().get_mutable_numeric_parameter(0) = SetpointVector(setpoint);
 }
 
-bool LandingQpController::SolveForces(int n, const Eigen::Matrix<double, 6, 1>& wrench) const {
-  Eigen::MatrixXd& a = a_[n - 1];
-  Eigen::MatrixXd& sa = sa_[n - 1];
-  opt::DenseQp& qp = qps_[n - 1];
+bool LandingQpController::SolveForces(int n, const Eigen::Matrix<double, 6, 1>& wrench,
+                                      Workspace* w) const {
+  Eigen::MatrixXd& a = w->a[n - 1];
+  Eigen::MatrixXd& sa = w->sa[n - 1];
+  opt::DenseQp& qp = w->qps[n - 1];
   for (int k = 0; k < n; ++k) {
     a.block<3, 3>(0, 3 * k).setIdentity();
-    a.block<3, 3>(3, 3 * k) = math::Hat(arms_[contacts_[k]]);
+    a.block<3, 3>(3, 3 * k) = math::Hat(w->arms[w->contacts[k]]);
   }
   sa = parameters_.wrench_weights.asDiagonal() * a;
   // ½ fᵀ H f + gᵀ f with H = Aᵀ S A + α I, g = −Aᵀ S b (the cost above, halved).
   qp.hessian.noalias() = a.transpose().lazyProduct(sa);
   qp.hessian.diagonal().array() += parameters_.force_weight;
   qp.gradient.noalias() = -sa.transpose().lazyProduct(wrench);
-  opt::DenseQpSolution& solution = solutions_[n - 1];
-  const opt::QpStatus status = solvers_[n - 1].Solve(qp, solution);
+  opt::DenseQpSolution& solution = w->solutions[n - 1];
+  const opt::QpStatus status = w->solvers[n - 1].Solve(qp, solution);
   if (status != opt::QpStatus::kOptimal || !solution.x.allFinite()) {
-    solvers_[n - 1].ResetWarmStart();
+    w->solvers[n - 1].ResetWarmStart();
     return false;
   }
-  forces_.head(3 * n) = solution.x;
+  w->forces.head(3 * n) = solution.x;
   return true;
 }
 
@@ -176,13 +204,15 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
   const Eigen::VectorXd& contact = get_input_port(1).EvalVector(context);
   const Eigen::VectorXd& q_des = get_input_port(2).EvalVector(context);
   const Eigen::VectorXd& setpoint = context.as_leaf().get_numeric_parameter(0);
-  q_ = state.head(nq);
+  Workspace& w = GetScratch<Workspace>(context, workspace_);
+  Eigen::VectorXd& q = w.q;
+  q = state.head(nq);
   const auto q_j = state.segment(layout.joint_position_offset, nj);
   const auto qd_j = state.segment(nq + layout.joint_velocity_offset, nj);
 
   // Trunk state (world): position, rotation, velocity; body-frame angular velocity.
-  const Eigen::Vector3d position = q_.head<3>();
-  const Eigen::Matrix3d rotation = math::QuaternionToRotation(q_.segment<4>(3));
+  const Eigen::Vector3d position = q.head<3>();
+  const Eigen::Matrix3d rotation = math::QuaternionToRotation(q.segment<4>(3));
   const Eigen::Vector3d velocity = rotation * state.segment<3>(nq);
   const Eigen::Vector3d omega_body = state.segment<3>(nq + 3);
 
@@ -222,51 +252,52 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
   wrench.tail<3>() = inertia_world * angular_acceleration_des;
 
   // Kinematics: legs (base frame), COM and foot positions (world).
-  legs_.Update(q_);
-  const Eigen::Vector3d com = multibody::CenterOfMass(legs_.model(), data_, q_);
-  contacts_.clear();
+  LegKinematics& legs = w.legs;
+  legs.Update(q);
+  const Eigen::Vector3d com = multibody::CenterOfMass(legs.model(), w.data, q);
+  w.contacts.clear();
   for (int i = 0; i < num_feet_; ++i) {
-    arms_[i] = position + rotation * (legs_.hip_position(i) + legs_.foot_position(i)) - com;
-    if (contact[i] > 0.5) contacts_.push_back(i);
+    w.arms[i] = position + rotation * (legs.hip_position(i) + legs.foot_position(i)) - com;
+    if (contact[i] > 0.5) w.contacts.push_back(i);
   }
-  const int n = static_cast<int>(contacts_.size());
+  const int n = static_cast<int>(w.contacts.size());
 
   Eigen::VectorXd& status = (*next)[kStatus];
   Eigen::VectorXd& grf = (*next)[kGrf];
-  if (n > 0 && !SolveForces(n, wrench)) {
+  if (n > 0 && !SolveForces(n, wrench, &w)) {
     status[0] += 1.0;
     bool same_set = true;
     for (int i = 0; i < num_feet_; ++i) {
       same_set = same_set && (status[1 + i] > 0.5) == (contact[i] > 0.5);
     }
     for (int k = 0; k < n; ++k) {
-      const int i = contacts_[k];
+      const int i = w.contacts[k];
       if (same_set) {
-        forces_.segment<3>(3 * k) = grf.segment<3>(3 * i);  // the last tick's forces
+        w.forces.segment<3>(3 * k) = grf.segment<3>(3 * i);  // the last tick's forces
       } else {
         const double share =
             std::clamp(p.mass * p.gravity.norm() / n, p.min_normal_force, p.max_normal_force);
-        forces_.segment<3>(3 * k) = Eigen::Vector3d(0.0, 0.0, share);
+        w.forces.segment<3>(3 * k) = Eigen::Vector3d(0.0, 0.0, share);
       }
     }
   }
   grf.setZero();
-  for (int k = 0; k < n; ++k) grf.segment<3>(3 * contacts_[k]) = forces_.segment<3>(3 * k);
+  for (int k = 0; k < n; ++k) grf.segment<3>(3 * w.contacts[k]) = w.forces.segment<3>(3 * k);
   for (int i = 0; i < num_feet_; ++i) status[1 + i] = contact[i] > 0.5 ? 1.0 : 0.0;
 
   // Torques: −J_legᵀ Rᵀ f + G_leg on stance legs, joint PD elsewhere.
   Eigen::VectorXd& tau = (*next)[kTau];
   const Eigen::VectorXd& gravity_torques =
-      multibody::ComputeGeneralizedGravity(legs_.model(), data_, q_);
+      multibody::ComputeGeneralizedGravity(legs.model(), w.data, q);
   for (int j = 0; j < nj; ++j) {
     const int leg = legs_.leg_of_joint(j);
     if (leg >= 0 && contact[leg] > 0.5) continue;
     tau[j] = p.swing_kp * (q_des[j] - q_j[j]) - p.swing_kd * qd_j[j];
   }
-  for (const int i : contacts_) {
+  for (const int i : w.contacts) {
     const Eigen::Vector3d force_base = rotation.transpose() * grf.segment<3>(3 * i);
-    const Eigen::Matrix3Xd& jacobian = legs_.jacobian(i);
-    const std::vector<int>& joints = legs_.leg_joints(i);
+    const Eigen::Matrix3Xd& jacobian = legs.jacobian(i);
+    const std::vector<int>& joints = legs.leg_joints(i);
     for (int k = 0; k < static_cast<int>(joints.size()); ++k) {
       tau[joints[k]] = -jacobian.col(k).dot(force_base);
       if (p.leg_gravity_compensation) {

@@ -89,8 +89,9 @@ struct LandingQpParameters {
 /// Parameters: the setpoint, numeric parameter 0 = [x, y, yaw, height] (SetSetpoint); with
 /// hold_touchdown_position its (x, y) gives way to the touchdown position once the robot has
 /// been airborne and lands (discrete state).
-/// Memory: one QP and solver per contact count are allocated at construction; the update does
-/// not allocate. The workspace is mutable: not thread-safe, one context at a time.
+/// Memory: one QP and solver per contact count are allocated with each context (per-context
+/// scratch, with the kinematics workspace and the QP's warm start), so the update does not
+/// allocate and one controller may run in several contexts at once.
 /// Throws: std::invalid_argument from LegKinematics for feet it cannot resolve, and if a
 /// parameter is out of range (mass ≤ 0, inertia not symmetric positive definite, μ ≤ 0,
 /// f_min < 0 or f_min > f_max, a negative gain or weight, α ≤ 0, qp_max_iterations < 1), naming
@@ -101,30 +102,24 @@ class LandingQpController final : public LeafSystem {
                       const LandingQpParameters& parameters = {}, double period = 1e-3);
 
   const LandingQpParameters& parameters() const { return parameters_; }
+  /// The legs (topology and hips; their kinematics workspace is each context's own).
   const LegKinematics& legs() const { return legs_; }
   /// The setpoint of `context` (this block's own context).
   LandingSetpoint GetSetpoint(const Context& context) const;
   void SetSetpoint(Context* context, const LandingSetpoint& setpoint) const;
 
  private:
+  struct Workspace;
+  Workspace MakeWorkspace() const;
   void Update(const Context& context, DiscreteValues* next) const;
-  // Solves the QP for the `n` feet listed in contacts_; writes forces_ (3n). Returns false on
-  // failure.
-  bool SolveForces(int n, const Eigen::Matrix<double, 6, 1>& wrench) const;
+  // Solves the QP for the `n` feet listed in w->contacts; writes w->forces (3n). Returns false
+  // on failure.
+  bool SolveForces(int n, const Eigen::Matrix<double, 6, 1>& wrench, Workspace* w) const;
 
   LandingQpParameters parameters_;
   int num_feet_ = 0;
-  // Workspace (mutable: see the class comment).
-  mutable LegKinematics legs_;
-  mutable multibody::Data data_;
-  mutable Eigen::VectorXd q_;
-  mutable std::vector<int> contacts_;
-  mutable std::vector<Eigen::Vector3d> arms_;  // p_f,i − p_c (world), per foot
-  mutable std::vector<Eigen::MatrixXd> a_, sa_;
-  mutable std::vector<opt::DenseQp> qps_;  // index n − 1: n feet in contact
-  mutable std::vector<opt::DenseQpSolver> solvers_;
-  mutable std::vector<opt::DenseQpSolution> solutions_;
-  mutable Eigen::VectorXd forces_;  // 3·num_feet, the solution for the feet in contacts_
+  LegKinematics legs_;
+  int workspace_ = -1;  // the Workspace scratch index
 };
 
 }  // namespace caper

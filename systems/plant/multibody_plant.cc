@@ -22,6 +22,13 @@ constexpr int kTauPort = 0;
 
 }  // namespace
 
+struct MultibodyPlant::Workspace {
+  multibody::Data data;
+  Eigen::VectorXd q, v, tau_full;
+  std::vector<multibody::Vector6<double>> fext;
+  PlantContactResults results;
+};
+
 void MultibodyPlantConfig::Validate() const {
   contact.Validate();
   if (!(joint_friction_regularization > 0) || !std::isfinite(joint_friction_regularization)) {
@@ -47,10 +54,7 @@ void MultibodyPlantConfig::Validate() const {
 
 MultibodyPlant::MultibodyPlant(multibody::Model model, contact::Terrain terrain,
                                MultibodyPlantConfig config)
-    : model_(std::move(model)),
-      terrain_(std::move(terrain)),
-      default_config_(std::move(config)),
-      data_(model_) {
+    : model_(std::move(model)), terrain_(std::move(terrain)), default_config_(std::move(config)) {
   set_name("plant");
   default_config_.Validate();
   for (int i = 1; i < model_.njoints; ++i) {
@@ -66,11 +70,11 @@ MultibodyPlant::MultibodyPlant(multibody::Model model, contact::Terrain terrain,
   num_actuators_ = model_.nv - first_actuated_v_;
   FindContactPoints(default_config_.contact_points);
 
-  q_ = Eigen::VectorXd::Zero(model_.nq);
-  v_ = Eigen::VectorXd::Zero(model_.nv);
-  tau_full_ = Eigen::VectorXd::Zero(model_.nv);
-  fext_.assign(model_.njoints, multibody::Vector6<double>::Zero());
-  results_ = MakeResults();
+  workspace_ = DeclareScratch(Workspace{
+      multibody::Data(model_), Eigen::VectorXd::Zero(model_.nq), Eigen::VectorXd::Zero(model_.nv),
+      Eigen::VectorXd::Zero(model_.nv),
+      std::vector<multibody::Vector6<double>>(model_.njoints, multibody::Vector6<double>::Zero()),
+      MakeResults()});
 
   DeclareVectorInputPort("tau", num_actuators_);
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(model_.nq + model_.nv);
@@ -203,29 +207,29 @@ void MultibodyPlant::SetDefaultState(Context* context, const Eigen::VectorXd& q,
   context->as_leaf().SetContinuousState(x);
 }
 
-void MultibodyPlant::NormalizedConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  q_ = q;
+void MultibodyPlant::LoadState(const Eigen::Ref<const Eigen::VectorXd>& x, Workspace* w) const {
+  w->q = x.head(model_.nq);
+  w->v = x.tail(model_.nv);
   if (free_joint_ > 0) {
-    auto quat = q_.segment<4>(model_.idx_q[free_joint_] + 3);
+    auto quat = w->q.segment<4>(model_.idx_q[free_joint_] + 3);
     quat /= quat.norm();
   }
 }
 
-void MultibodyPlant::CalcContactResults(const MultibodyPlantConfig& config,
-                                        const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+void MultibodyPlant::CalcContactResults(const MultibodyPlantConfig& config, Workspace* w,
                                         PlantContactResults* results) const {
-  multibody::ForwardKinematics(model_, data_, q, v);
+  multibody::ForwardKinematics(model_, w->data, w->q, w->v);
   results->body_contact = false;
   for (std::size_t k = 0; k < contact_points_.size(); ++k) {
     const PlantContactPoint& cp = contact_points_[k];
-    const multibody::SE3& pose = data_.oMi[cp.body];
+    const multibody::SE3& pose = w->data.oMi[cp.body];
     const Eigen::Vector3d center = pose.ActPoint(cp.position);
     const contact::TerrainDistance d = cp.radius > 0
                                            ? terrain_.SignedDistanceToSphere(center, cp.radius)
                                            : terrain_.SignedDistance(center);
     // The deepest point of the sphere, in the body frame, and its velocity.
     const Eigen::Vector3d arm = cp.position - cp.radius * (pose.rotation().transpose() * d.normal);
-    const multibody::Vector6<double>& twist = data_.v[cp.body];
+    const multibody::Vector6<double>& twist = w->data.v[cp.body];
     const Eigen::Vector3d velocity_body = twist.head<3>() + twist.tail<3>().cross(arm);
     results->point[k] = pose.ActPoint(arm);
     results->velocity[k] = pose.rotation() * velocity_body;
@@ -276,60 +280,61 @@ void MultibodyPlant::DoCalcTimeDerivatives(const Context& context,
   const MultibodyPlantConfig& config = c.get_abstract_parameter<MultibodyPlantConfig>(0);
   const Eigen::VectorXd& x = c.get_continuous_state();
   const Eigen::VectorXd& tau = get_input_port(kTauPort).EvalVector(context);
-  const int nq = model_.nq, nv = model_.nv;
-  NormalizedConfiguration(x.head(nq));
-  v_ = x.tail(nv);
+  const int nv = model_.nv;
+  Workspace& w = GetScratch<Workspace>(context, workspace_);
+  LoadState(x, &w);
+  const Eigen::VectorXd& q = w.q;
+  const Eigen::VectorXd& v = w.v;
 
   // q̇.
   for (int i = 1; i < model_.njoints; ++i) {
     const int iq = model_.idx_q[i], iv = model_.idx_v[i];
     if (model_.joint_type[i] == multibody::JointType::kFree) {
       const Eigen::Vector4d raw = x.segment<4>(iq + 3);  // (x, y, z, w), not normalized
-      const Eigen::Vector4d& u = q_.segment<4>(iq + 3);
+      const Eigen::Vector4d& u = q.segment<4>(iq + 3);
       const Eigen::Matrix3d r = multibody::QuaternionToRotation(u[0], u[1], u[2], u[3]);
-      derivatives.segment<3>(iq) = r * v_.segment<3>(iv);
-      const Eigen::Vector3d w = v_.segment<3>(iv + 3);
+      derivatives.segment<3>(iq) = r * v.segment<3>(iv);
+      const Eigen::Vector3d omega = v.segment<3>(iv + 3);
       const Eigen::Vector3d qv = raw.head<3>();
       const double stabilization = config.quaternion_stabilization * (1.0 - raw.squaredNorm());
-      derivatives.segment<3>(iq + 3) = 0.5 * (raw[3] * w + qv.cross(w)) + stabilization * qv;
-      derivatives[iq + 6] = -0.5 * qv.dot(w) + stabilization * raw[3];
+      derivatives.segment<3>(iq + 3) =
+          0.5 * (raw[3] * omega + qv.cross(omega)) + stabilization * qv;
+      derivatives[iq + 6] = -0.5 * qv.dot(omega) + stabilization * raw[3];
     } else if (model_.nq_joint[i] == 1) {
-      derivatives[iq] = v_[iv];
+      derivatives[iq] = v[iv];
     }
   }
 
   // Contact forces as body-frame spatial forces about each body's origin.
-  CalcContactResults(config, q_, v_, &results_);
-  for (auto& f : fext_) f.setZero();
+  CalcContactResults(config, &w, &w.results);
+  for (auto& f : w.fext) f.setZero();
   for (std::size_t k = 0; k < contact_points_.size(); ++k) {
-    const Eigen::Vector3d& force = results_.force[k];
+    const Eigen::Vector3d& force = w.results.force[k];
     if (force.x() == 0.0 && force.y() == 0.0 && force.z() == 0.0) continue;
     const int b = contact_points_[k].body;
-    const multibody::SE3& pose = data_.oMi[b];
+    const multibody::SE3& pose = w.data.oMi[b];
     const Eigen::Vector3d force_body = pose.rotation().transpose() * force;
     const Eigen::Vector3d arm =
-        pose.rotation().transpose() * (results_.point[k] - pose.translation());
-    fext_[b].head<3>() += force_body;
-    fext_[b].tail<3>() += arm.cross(force_body);
+        pose.rotation().transpose() * (w.results.point[k] - pose.translation());
+    w.fext[b].head<3>() += force_body;
+    w.fext[b].tail<3>() += arm.cross(force_body);
   }
 
-  tau_full_.head(first_actuated_v_).setZero();
-  CalcJointTorques(config, tau, q_.tail(num_actuators_), v_.tail(num_actuators_),
-                   tau_full_.tail(num_actuators_));
+  w.tau_full.head(first_actuated_v_).setZero();
+  CalcJointTorques(config, tau, q.tail(num_actuators_), v.tail(num_actuators_),
+                   w.tau_full.tail(num_actuators_));
 
-  if (config.gravity) {
-    derivatives.tail(nv) = multibody::Aba(model_, data_, q_, v_, tau_full_, fext_);
-  } else {
+  if (!config.gravity) {
     // The model is const: gravity is removed by adding its weight back as an external force.
     for (int i = 1; i < model_.njoints; ++i) {
       const multibody::SpatialInertia& inertia = model_.inertia[i];
-      const Eigen::Vector3d g_body = data_.oMi[i].rotation().transpose() * model_.gravity;
+      const Eigen::Vector3d g_body = w.data.oMi[i].rotation().transpose() * model_.gravity;
       // The weight m·g acts at the CoM c: moment about the origin c × m·g = first_moment × g.
-      fext_[i].head<3>() -= inertia.mass() * g_body;
-      fext_[i].tail<3>() -= inertia.first_moment().cross(g_body);
+      w.fext[i].head<3>() -= inertia.mass() * g_body;
+      w.fext[i].tail<3>() -= inertia.first_moment().cross(g_body);
     }
-    derivatives.tail(nv) = multibody::Aba(model_, data_, q_, v_, tau_full_, fext_);
   }
+  derivatives.tail(nv) = multibody::Aba(model_, w.data, q, v, w.tau_full, w.fext);
 }
 
 void MultibodyPlant::CalcState(const Context& context, Eigen::VectorXd* state) const {
@@ -343,10 +348,9 @@ void MultibodyPlant::CalcState(const Context& context, Eigen::VectorXd* state) c
 void MultibodyPlant::CalcContactResultsOutput(const Context& context,
                                               PlantContactResults* results) const {
   const LeafContext& c = context.as_leaf();
-  const Eigen::VectorXd& x = c.get_continuous_state();
-  NormalizedConfiguration(x.head(model_.nq));
-  v_ = x.tail(model_.nv);
-  CalcContactResults(c.get_abstract_parameter<MultibodyPlantConfig>(0), q_, v_, results);
+  Workspace& w = GetScratch<Workspace>(context, workspace_);
+  LoadState(c.get_continuous_state(), &w);
+  CalcContactResults(c.get_abstract_parameter<MultibodyPlantConfig>(0), &w, results);
 }
 
 void MultibodyPlant::CalcContactForces(const Context& context, Eigen::VectorXd* forces) const {

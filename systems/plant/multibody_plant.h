@@ -130,8 +130,9 @@ struct PlantContactResults {
 /// travel at 6.3 m/s, against 1.6 mm of static penetration); without events, cap the step
 /// (IntegratorSettings::max_step) or a free fall may step over the contact.
 ///
-/// Not thread-safe: derivatives and outputs share a preallocated workspace in the plant (mutable),
-/// so one plant must not be evaluated from two threads at once. No heap allocation per evaluation.
+/// The derivatives' and outputs' workspace (kinematics data, forces) is per-context scratch,
+/// allocated with the context: one plant can be evaluated in several contexts on several threads
+/// at once, and an evaluation does not allocate.
 ///
 /// Throws: std::invalid_argument from the constructor when the config is invalid, when the model
 /// has a free joint that is not the root, or when a foot or knee collision shape is not a sphere;
@@ -159,11 +160,6 @@ class MultibodyPlant final : public LeafSystem {
   /// Sets x = [q; v] in this plant's (leaf) context; the quaternion is normalized.
   void SetDefaultState(Context* context, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
 
-  /// Computes the contact state at (q, v) into `results` (sized by the plant; no allocation once
-  /// sized). Uses the workspace.
-  void CalcContactResults(const MultibodyPlantConfig& config, const Eigen::VectorXd& q,
-                          const Eigen::VectorXd& v, PlantContactResults* results) const;
-
   /// The joint torque after the limits, damping, friction and joint stops, τ_joint above (size
   /// num_actuators), at joint positions `joint_positions` and speeds `joint_velocities`.
   void CalcJointTorques(const MultibodyPlantConfig& config, const Eigen::VectorXd& tau,
@@ -172,13 +168,18 @@ class MultibodyPlant final : public LeafSystem {
                         Eigen::Ref<Eigen::VectorXd> tau_joint) const;
 
  private:
+  struct Workspace;
   void DoCalcTimeDerivatives(const Context& context,
                              Eigen::Ref<Eigen::VectorXd> derivatives) const override;
   void CalcState(const Context& context, Eigen::VectorXd* state) const;
   void CalcContactResultsOutput(const Context& context, PlantContactResults* results) const;
   void CalcContactForces(const Context& context, Eigen::VectorXd* forces) const;
   void CalcBodyContact(const Context& context, Eigen::VectorXd* flag) const;
-  void NormalizedConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  // The contact state at the workspace's (q, v) into `results`, with the workspace's kinematics.
+  void CalcContactResults(const MultibodyPlantConfig& config, Workspace* w,
+                          PlantContactResults* results) const;
+  // w->q = q with the free joint's quaternion normalized; w->v = v.
+  void LoadState(const Eigen::Ref<const Eigen::VectorXd>& x, Workspace* w) const;
   void FindContactPoints(const ContactPointSelection& selection);
   PlantContactResults MakeResults() const;
 
@@ -191,12 +192,7 @@ class MultibodyPlant final : public LeafSystem {
   int free_joint_ = -1;       // the free joint's index, -1 if none
   int first_actuated_v_ = 0;  // v index of the first actuated coordinate
   int contact_results_port_ = -1;
-
-  // Workspace (not thread-safe; see the class comment).
-  mutable multibody::Data data_;
-  mutable Eigen::VectorXd q_, v_, tau_full_;
-  mutable std::vector<multibody::Vector6<double>> fext_;
-  mutable PlantContactResults results_;
+  int workspace_ = -1;  // the Workspace scratch index
 };
 
 }  // namespace caper
