@@ -1,6 +1,7 @@
 # One test executable per layer (and one for its slow tests); see caper_add_tests.
 caper_add_tests(math_tests DIRS framework/math DEPS caper_math)
-caper_add_tests(framework_tests DIRS framework/core framework/primitives framework/simulator
+caper_add_tests(framework_tests DIRS framework/common framework/core framework/primitives
+                framework/simulator
                 DEPS caper_framework mass_spring_damper_blocks)
 caper_add_tests(models_tests DIRS models/multibody models/srb models/contact models/a1
                 DEPS caper_models caper_framework caper_urdfdom)
@@ -35,7 +36,7 @@ target_link_libraries(report_tests PRIVATE nlohmann_json::nlohmann_json ZLIB::ZL
 
 # The caper CLI's run, optimize and simulate commands end to end (one small jump), and the
 # ablations.
-caper_add_tests(apps_tests DIRS apps/caper apps/ablation
+caper_add_tests(apps_tests DIRS apps/caper apps/run_folder apps/ablation
                 DEPS caper_run_folder caper_ablation caper_optimization caper_models)
 foreach(target apps_tests apps_tests_slow)
   add_dependencies(${target} caper)

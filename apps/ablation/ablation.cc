@@ -16,6 +16,7 @@
 #include "framework/core/diagram_builder.h"
 #include "framework/math/so3.h"
 #include "framework/primitives/constant_value_source.h"
+#include "models/a1/a1_model.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/urdf_parser.h"
 #include "optimization/jump_task/task_terrain.h"
@@ -134,28 +135,26 @@ std::vector<TimingVariant> PaperTimingVariants(const opt::JumpTask& task,
 std::vector<TimingRow> TimingAblation(const opt::JumpTask& task,
                                       const std::vector<TimingVariant>& variants,
                                       const AblationOptions& options) {
-  const JumpPipelineOptions& pipeline_options = options.simulation.pipeline;
   std::vector<TimingRow> rows;
   for (const TimingVariant& variant : variants) {
     TimingRow row;
     row.label = variant.label;
-    DiagramBuilder builder("timing_ablation");
+    // Each variant is one Fig. 2 diagram, planned and then run. Its cache records the failed
+    // full-body plan, whose torques the row reports (on the caller's cache, if any, so that
+    // the optimal row reuses a plan made before).
+    JumpSimulationOptions simulation = options.simulation;
+    auto cache = std::make_shared<MemoryPlanCache>(simulation.pipeline.plan_cache);
+    simulation.pipeline.plan_cache = cache;
     JumpPipelineBlocks blocks;
     if (!variant.durations.empty()) {
       // THE SWAP: the SRB planner becomes one that emits the hand-chosen timings.
       blocks.srb_planner =
-          std::make_unique<ManualTimingPlanner>(task, variant.durations, pipeline_options.srb);
+          std::make_unique<ManualTimingPlanner>(task, variant.durations, simulation.pipeline.srb);
     }
-    const JumpPipeline p = AddJumpPipeline(&builder, task, std::move(blocks), pipeline_options);
-    const std::unique_ptr<Diagram> diagram = builder.Build();
-    const std::unique_ptr<Context> context = diagram->CreateDefaultContext();
-
-    opt::SrbPlan srb;
+    JumpSimulation jump(task, simulation, std::move(blocks));
     try {
-      srb = p.srb_planner->GetOutputPort("srb_plan")
-                .Eval<opt::SrbPlan>(diagram->GetSubsystemContext(*p.srb_planner, *context));
+      row.durations = jump.srb_plan().durations;
       row.srb_status = "ok";
-      row.durations = srb.durations;
     } catch (const std::runtime_error& e) {
       row.srb_status = std::string("failed: ") + e.what();
       row.durations = variant.durations;
@@ -163,19 +162,22 @@ std::vector<TimingRow> TimingAblation(const opt::JumpTask& task,
       rows.push_back(std::move(row));
       continue;
     }
-    // The full-body stage as a function on the same model (the FullBodyPlanner block would throw
-    // on a failed solve; here the failure is the result).
-    const opt::FullBodyResult full_body =
-        PlanFullBody(p.plant->model(), task, srb, pipeline_options.full_body);
-    row.full_body_status = full_body.ok() ? "ok" : full_body.solver.backend_status;
-    row.full_body_solve_s = full_body.solver.wall_time_s;
-    row.planned = full_body.ok();
-    if (full_body.plan.num_knots() > 1) {
-      row.rear = PlanTorqueSaturation(full_body.plan, options.rear_joints, options.torque_limit_nm,
+    opt::JointPlan plan;
+    try {
+      plan = jump.joint_plan();
+      row.planned = true;
+      row.full_body_status = "ok";
+    } catch (const std::runtime_error&) {
+      if (const std::optional<opt::JointPlan> failed = cache->last_joint_plan()) plan = *failed;
+      row.full_body_status = plan.report.status;
+    }
+    row.full_body_solve_s = plan.report.solve_time_s;
+    if (plan.num_knots() > 1) {
+      row.rear = PlanTorqueSaturation(plan, options.rear_joints, options.torque_limit_nm,
                                       options.saturation_fraction);
     }
     if (row.planned) {
-      const JumpSimulationResult sim = SimulateJump(task, srb, full_body.plan, options.simulation);
+      const JumpSimulationResult sim = jump.Run();
       row.outcome = sim.outcome;
       row.simulated = true;
       const VectorLog& tau = sim.logs.tau;
@@ -502,14 +504,14 @@ std::vector<ModelRow> ModelAblation(const opt::JumpTask& task, const opt::SrbPla
       TaskLandingSetpoint(task, pipeline_options.landing.setpoint.height).yaw * kDeg;
   std::vector<int> all_joints(joint_plan_full_body.num_joints());
   for (int j = 0; j < joint_plan_full_body.num_joints(); ++j) all_joints[j] = j;
-  const auto run = [&](ModelRow row, const opt::JointPlan& plan) {
+  const auto run = [&](ModelRow row, const opt::JointPlan& plan, JumpSimulation* jump) {
     row.planned = true;
     row.status = "ok";
     row.target_yaw_deg = target_yaw;
     row.plan_final_yaw_deg = YawDeg(plan.q.col(plan.num_knots() - 1));
     row.torque = PlanTorqueSaturation(plan, all_joints, options.torque_limit_nm,
                                       options.saturation_fraction);
-    const JumpSimulationResult sim = SimulateJump(task, srb, plan, options.simulation);
+    const JumpSimulationResult sim = jump->Run();
     row.simulated = true;
     row.outcome = sim.outcome;
     const VectorLog& state = sim.logs.state;
@@ -531,34 +533,34 @@ std::vector<ModelRow> ModelAblation(const opt::JumpTask& task, const opt::SrbPla
   std::vector<ModelRow> rows;
   ModelRow full_body;
   full_body.planner = "full-body TO (standard)";
-  rows.push_back(run(full_body, joint_plan_full_body));
+  {
+    JumpPipelineBlocks blocks;
+    blocks.srb_planner = std::make_unique<ConstantValueSource<opt::SrbPlan>>(srb, "srb_plan");
+    blocks.full_body_planner =
+        std::make_unique<ConstantValueSource<opt::JointPlan>>(joint_plan_full_body, "joint_plan");
+    JumpSimulation jump(task, options.simulation, std::move(blocks));
+    rows.push_back(run(full_body, joint_plan_full_body, &jump));
+  }
 
   ModelRow baseline;
   baseline.planner = "SRB + full-body kinematics (ref. [9])";
   baseline.kinematics_baseline = true;
   baseline.target_yaw_deg = target_yaw;
+  const multibody::Model& model = pipeline_options.model ? *pipeline_options.model : a1::A1Model();
+  const SrbKinematicsPlannerOptions baseline_options =
+      SrbKinematicsPlannerOptions::FromFullBody(pipeline_options.full_body);
+  JumpPipelineBlocks blocks;
+  blocks.srb_planner = std::make_unique<ConstantValueSource<opt::SrbPlan>>(srb, "srb_plan");
+  // THE SWAP: the full-body planner becomes SRB + joint-space kinematics (no torque variables).
+  blocks.full_body_planner = std::make_unique<SrbKinematicsPlanner>(model, task, baseline_options);
+  JumpSimulation jump(task, options.simulation, std::move(blocks));
   opt::JointPlan plan;
   try {
-    DiagramBuilder builder("model_ablation");
-    JumpPipelineBlocks blocks;
-    std::unique_ptr<MultibodyPlant> plant =
-        MakeA1Plant(opt::TaskTerrain(task), pipeline_options.plant);
-    const multibody::Model model = plant->model();
-    blocks.plant = std::move(plant);
-    blocks.srb_planner = std::make_unique<ConstantValueSource<opt::SrbPlan>>(srb, "srb_plan");
-    const SrbKinematicsPlannerOptions baseline_options =
-        SrbKinematicsPlannerOptions::FromFullBody(pipeline_options.full_body);
-    // THE SWAP: the full-body planner becomes SRB + joint-space kinematics (no torque variables).
-    blocks.full_body_planner =
-        std::make_unique<SrbKinematicsPlanner>(model, task, baseline_options);
-    const JumpPipeline p = AddJumpPipeline(&builder, task, std::move(blocks), pipeline_options);
-    const std::unique_ptr<Diagram> diagram = builder.Build();
-    const std::unique_ptr<Context> context = diagram->CreateDefaultContext();
-    plan = p.full_body_planner->GetOutputPort("joint_plan")
-               .Eval<opt::JointPlan>(diagram->GetSubsystemContext(*p.full_body_planner, *context));
+    plan = jump.joint_plan();
     // The block's push-off allowance, from the same (deterministic) function it runs.
     SrbKinematicsReport report;
-    PlanSrbKinematics(model, task, srb, baseline_options, p.full_body_planner->get_name(), &report);
+    PlanSrbKinematics(model, task, srb, baseline_options,
+                      jump.pipeline().full_body_planner->get_name(), &report);
     baseline.early_lift_off_knots = report.early_lift_off_knots;
     baseline.max_lift_off_deficit_m = report.max_lift_off_deficit_m;
   } catch (const std::runtime_error& e) {
@@ -566,7 +568,7 @@ std::vector<ModelRow> ModelAblation(const opt::JumpTask& task, const opt::SrbPla
     rows.push_back(baseline);
     return rows;
   }
-  rows.push_back(run(std::move(baseline), plan));
+  rows.push_back(run(std::move(baseline), plan, &jump));
   return rows;
 }
 

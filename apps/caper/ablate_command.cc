@@ -65,11 +65,14 @@ int Ablate(const AblateArguments& a) {
                                   ablation::SolverAblation(task, args.knot_scale));
   } else if (a.kind == "timing") {
     // Only the optimal timings are needed up front: the optimal row's full-body solve is one of
-    // the ablation's rows (a failure there is reported in the table, not an exit).
-    const opt::SrbPlan srb = opt::SolveSrbTiming(task, options.simulation.pipeline.srb);
-    if (!srb.ok()) {
-      std::cerr << "caper ablate: the SRB timing optimization of '" << task.name
-                << "' failed: " << srb.report.backend_status << "\n";
+    // the ablation's rows (a failure there is reported in the table, not an exit). The SRB plan
+    // is made by the pipeline's planner into a cache the optimal row then reads.
+    options.simulation.pipeline.plan_cache = std::make_shared<MemoryPlanCache>();
+    opt::SrbPlan srb;
+    try {
+      srb = JumpSimulation(task, options.simulation).srb_plan();
+    } catch (const std::runtime_error& e) {
+      std::cerr << "caper ablate: " << e.what() << "\n";
       return 1;
     }
     table = ablation::TimingTable(
@@ -78,14 +81,10 @@ int Ablate(const AblateArguments& a) {
   } else {
     const JumpRunOptions plan_options = ToJumpRunOptions(args);
     MakeRunDirectory(plan_options.out_dir);
-    const JumpPlans plans = PlanJump(task, plan_options);
+    const JumpPlans plans = RunJump(task, plan_options, /*simulate=*/false).plans;
     if (!plans.ok()) {
-      std::cerr << "caper ablate: the standard plan of '" << task.name << "' failed (SRB "
-                << plans.srb_summary.value("status", "?") << ", full body "
-                << (plans.full_body_summary.is_null()
-                        ? std::string("not run")
-                        : plans.full_body_summary.value("status", std::string("?")))
-                << "); see " << args.out << "/plan\n";
+      std::cerr << "caper ablate: the standard plan of '" << task.name
+                << "' failed: " << plans.failure << "; see " << args.out << "/plan\n";
       return 1;
     }
     if (a.kind == "landing") {

@@ -66,17 +66,19 @@ JumpRunOptions ToOptions(const RunArguments& a, const opt::JumpTask& task) {
 }
 
 void PrintPlans(const JumpPlans& plans) {
-  const auto& s = plans.srb_summary;
-  std::cout << "SRB timing: " << s["status"].get<std::string>() << ", "
-            << s["solve_time_s"].get<double>() << " s, timings";
-  for (const double t : s["timings_s"]) std::cout << " " << t;
-  std::cout << " s" << (plans.from_cache ? " (saved plan)" : "") << "\n";
-  if (!plans.full_body_summary.is_null()) {
-    const auto& f = plans.full_body_summary;
-    std::cout << "full body: " << f["status"].get<std::string>() << ", "
-              << f["solve_time_s"].get<double>() << " s, " << f["iterations"].get<int>()
-              << " iterations, max torque " << f["max_torque_nm"].get<double>()
-              << " N·m, max joint speed " << f["max_joint_speed_rad_s"].get<double>() << " rad/s\n";
+  const opt::SrbPlan& srb = plans.srb;
+  std::cout << "SRB timing: " << (srb.ok() ? "ok" : srb.report.backend_status) << ", "
+            << srb.report.solve_time_s << " s, timings";
+  for (const double t : srb.durations) std::cout << " " << t;
+  std::cout << " s" << (srb.report.from_cache ? " (saved plan)" : "") << "\n";
+  if (plans.full_body_ran()) {
+    const opt::JointPlan& plan = plans.joint_plan;
+    const opt::FullBodySolveReport& r = plan.report;
+    std::cout << "full body: " << r.status << ", " << r.solve_time_s << " s, " << r.iterations
+              << " iterations, max torque " << plan.joint_torques.cwiseAbs().maxCoeff()
+              << " N·m, max joint speed "
+              << plan.v.bottomRows(plan.num_joints()).cwiseAbs().maxCoeff() << " rad/s"
+              << (r.from_cache ? " (saved plan)" : "") << "\n";
   }
 }
 
@@ -91,16 +93,15 @@ int Run(const RunArguments& a, bool simulate) {
   const opt::JumpTask task = LoadTaskOrThrow(a.task);
   const JumpRunOptions options = ToOptions(a, task);
   MakeRunDirectory(options.out_dir);
-  const JumpPlans plans = PlanJump(task, options);
+  const JumpRun run = RunJump(task, options, simulate);
+  const JumpPlans& plans = run.plans;
   nlohmann::ordered_json simulation;
   bool success = plans.ok();
-  if (simulate && plans.ok()) {
-    const JumpSimulationResult result =
-        SimulateJump(task, plans.srb, plans.joint_plan, options.simulation);
-    WriteSimulationLogs(options.out_dir, plans.srb, result);
-    simulation = JumpOutcomeToJson(result.outcome);
-    success = result.outcome.success;
-    if (!a.json) PrintOutcome(result.outcome);
+  if (run.simulation) {
+    WriteSimulationLogs(options.out_dir, plans.srb, *run.simulation);
+    simulation = JumpOutcomeToJson(run.simulation->outcome);
+    success = run.simulation->outcome.success;
+    if (!a.json) PrintOutcome(run.simulation->outcome);
   }
   const nlohmann::ordered_json summary = WriteSummary(options.out_dir, task, plans, simulation);
   if (!a.no_report) WriteRunReport(options.out_dir, a.json);
@@ -110,10 +111,7 @@ int Run(const RunArguments& a, bool simulate) {
     PrintPlans(plans);
     std::cout << "results in " << options.out_dir << "/ (summary.json, CSV logs, plans)\n";
   }
-  if (!plans.srb.ok())
-    std::cerr << "caper: the SRB timing optimization failed\n";
-  else if (!plans.ok())
-    std::cerr << "caper: the full-body optimization failed\n";
+  if (!plans.ok()) std::cerr << "caper: " << plans.failure << "\n";
   return success ? 0 : 1;
 }
 

@@ -4,58 +4,33 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <vector>
 
+#include "apps/run_folder/run_folder_plan_cache.h"
+#include "framework/common/atomic_file.h"
 #include "framework/common/find_resource.h"
+#include "framework/common/version.h"
 #include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
-#include "models/multibody/urdf_parser.h"
 #include "optimization/jump_task/jump_task_loader.h"
-#include "optimization/jump_task/task_terrain.h"
+#include "optimization/jump_task/jump_task_writer.h"
 #include "optimization/plan_io/joint_plan_io.h"
 #include "optimization/plan_io/json_io.h"
 #include "optimization/plan_io/srb_plan_io.h"
-#include "optimization/srb_timing/solve_srb_timing.h"
-#include "systems/planners/full_body_planner.h"
 
 namespace caper::cli {
 namespace fs = std::filesystem;
 namespace {
 
-// Bump when the plan files' format changes.
-constexpr const char* kPlanFormat = "caper-plans-1";
-
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// FNV-1a, 64 bit: a stable hash for the cache key (std::hash is not stable across builds).
-std::string Fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buffer[17];
-  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(h));
-  return buffer;
-}
-
-std::string CacheKey(const opt::JumpTask& task, const JumpRunOptions& options,
-                     const FullBodyPlannerOptions& planner) {
-  std::ostringstream key;
-  key.precision(17);
-  key << kPlanFormat << "|" << (task.source.empty() ? task.name : ReadFile(task.source)) << "|"
-      << ReadFile(a1::A1UrdfPath()) << "|dt " << options.dt << "|knots " << options.knot_scale
-      << "|extension " << planner.landing_extension_time << " "
-      << planner.max_landing_extension
-      // The program itself: a rebuilt caper may optimize differently, so its plans are not reused.
-      << "|" << Fnv1a(ReadFile("/proc/self/exe"));
-  return Fnv1a(key.str());
 }
 
 std::vector<std::string> JointNames() {
@@ -66,62 +41,45 @@ std::vector<std::string> JointNames() {
   return names;
 }
 
-nlohmann::ordered_json SrbSummary(const opt::SrbPlan& plan) {
-  const opt::SrbSolveReport& r = plan.report;
-  nlohmann::ordered_json j;
-  j["status"] = r.success ? "ok" : r.backend_status;
-  j["success"] = r.success;
-  j["timings_s"] = plan.durations;
-  j["solve_time_s"] = r.solve_time_s;
-  j["iterations"] = r.iterations;
-  j["max_constraint_violation"] = r.max_constraint_violation;
-  j["max_so3_error"] = r.max_so3_error;
-  return j;
-}
+// Solver progress on one updating stderr line, a new line when the stage changes and at the end.
+class ProgressLine {
+ public:
+  std::function<bool(const opt::IterationInfo&)> Stage(const char* stage) {
+    return [this, stage](const opt::IterationInfo& info) {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (stage_ != nullptr && stage_ != stage) std::fprintf(stderr, "\n");
+      stage_ = stage;
+      std::fprintf(stderr, "\r%s: iteration %4d  objective %12.6g  infeasibility %9.3g", stage,
+                   info.iteration, info.objective, info.primal_infeasibility);
+      return true;
+    };
+  }
+  ~ProgressLine() {
+    if (stage_ != nullptr) std::fprintf(stderr, "\n");
+  }
 
-nlohmann::ordered_json FullBodySummary(const opt::FullBodyResult& r) {
-  const opt::JointPlan& plan = r.plan;
-  nlohmann::ordered_json j;
-  j["status"] = r.ok() ? "ok" : r.solver.backend_status;
-  j["success"] = r.ok();
-  j["solve_time_s"] = r.solver.wall_time_s;
-  j["iterations"] = r.solver.iterations;
-  j["max_torque_nm"] = plan.joint_torques.size() ? plan.joint_torques.cwiseAbs().maxCoeff() : 0.0;
-  j["max_joint_speed_rad_s"] =
-      plan.v.size() ? plan.v.bottomRows(plan.num_joints()).cwiseAbs().maxCoeff() : 0.0;
-  j["knots"] = r.num_knots;
-  j["dt_s"] = plan.dt;
-  j["derivative_time_s"] = r.evaluation.derivative_s;
-  j["value_time_s"] = r.evaluation.value_s;
-  j["max_constraint_violation"] = r.solver.max_constraint_violation;
-  j["max_dynamics_residual"] = r.max_dynamics_residual;
-  return j;
-}
+ private:
+  std::mutex mutex_;
+  const char* stage_ = nullptr;
+};
 
-std::function<bool(const opt::IterationInfo&)> Progress(const char* stage) {
-  return [stage](const opt::IterationInfo& info) {
-    std::fprintf(stderr, "\r%s: iteration %4d  objective %12.6g  infeasibility %9.3g", stage,
-                 info.iteration, info.objective, info.primal_infeasibility);
-    return true;
-  };
-}
-
-// One CSV: `time` then the named columns, one row per sample of `times`.
+// One CSV: `time` then the named columns, one row per sample of `times`; written atomically.
 void WriteCsv(const std::string& path, const std::vector<std::string>& names,
               const std::vector<double>& times, const Eigen::MatrixXd& columns) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(path + ": cannot be written");
-  std::fprintf(f, "time");
-  for (const std::string& n : names) std::fprintf(f, ",%s", n.c_str());
-  std::fprintf(f, "\n");
+  std::string text = "time";
+  for (const std::string& n : names) text += "," + n;
+  text += "\n";
+  char number[32];
   for (size_t i = 0; i < times.size(); ++i) {
-    std::fprintf(f, "%.6f", times[i]);
+    std::snprintf(number, sizeof(number), "%.6f", times[i]);
+    text += number;
     for (Eigen::Index r = 0; r < columns.rows(); ++r) {
-      std::fprintf(f, ",%.9g", columns(r, static_cast<Eigen::Index>(i)));
+      std::snprintf(number, sizeof(number), ",%.9g", columns(r, static_cast<Eigen::Index>(i)));
+      text += number;
     }
-    std::fprintf(f, "\n");
+    text += "\n";
   }
-  if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
+  WriteFileAtomically(path, text);
 }
 
 std::vector<std::string> Suffixed(const std::vector<std::string>& names, const std::string& s) {
@@ -163,11 +121,6 @@ int RunGuarded(const char* command, const std::function<int()>& body) {
   }
 }
 
-bool JumpPlans::ok() const {
-  return srb.ok() && full_body_summary.contains("success") &&
-         full_body_summary["success"].get<bool>();
-}
-
 opt::JumpTask LoadTaskOrThrow(const std::string& name_or_path) {
   try {
     return opt::LoadTask(name_or_path);
@@ -184,62 +137,84 @@ void MakeRunDirectory(const std::string& dir) {
   }
 }
 
-JumpPlans PlanJump(const opt::JumpTask& task, const JumpRunOptions& options) {
-  const fs::path dir(options.out_dir);
-  const FullBodyPlannerOptions& planner = options.simulation.pipeline.full_body;
-  const std::string key = CacheKey(task, options, planner);
-  const fs::path plans_file = dir / "plans.json";
-  if (options.use_cache && fs::exists(plans_file)) {
-    try {
-      const nlohmann::json saved = opt::ReadJsonFile(plans_file.string());
-      if (saved.value("key", "") == key) {
-        JumpPlans plans;
-        plans.srb = opt::LoadSrbPlan((dir / "srb_plan.json").string());
-        plans.joint_plan = opt::LoadJointPlan((dir / "joint_plan.json").string());
-        plans.srb_summary = saved.at("srb");
-        plans.full_body_summary = saved.at("full_body");
-        plans.from_cache = true;
-        return plans;
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "caper: not using the saved plans (%s)\n", e.what());
-    }
-  }
-  if (!task.source.empty()) {
-    std::error_code error;
-    fs::copy_file(task.source, dir / "task.yaml", fs::copy_options::overwrite_existing, error);
-    if (error) throw std::runtime_error((dir / "task.yaml").string() + ": " + error.message());
-  }
+nlohmann::ordered_json SrbSummary(const opt::SrbPlan& plan) {
+  const opt::SrbSolveReport& r = plan.report;
+  nlohmann::ordered_json j;
+  j["status"] = r.success ? "ok" : r.backend_status;
+  j["success"] = r.success;
+  j["timings_s"] = plan.durations;
+  j["solve_time_s"] = r.solve_time_s;
+  j["iterations"] = r.iterations;
+  j["max_constraint_violation"] = r.max_constraint_violation;
+  j["max_so3_error"] = r.max_so3_error;
+  j["from_cache"] = r.from_cache;
+  return j;
+}
 
-  JumpPlans plans;
-  opt::SrbTimingOptions srb = options.simulation.pipeline.srb;
-  srb.knot_scale = options.knot_scale;
-  if (options.progress) srb.solver.iteration_callback = Progress("SRB timing");
-  plans.srb = opt::SolveSrbTiming(task, srb);
-  if (options.progress) std::fprintf(stderr, "\n");
-  plans.srb_summary = SrbSummary(plans.srb);
-  opt::SaveSrbPlan(plans.srb, (dir / "srb_plan.json").string());
-  if (plans.srb.ok()) {
-    multibody::UrdfOptions urdf;
-    urdf.floating_base = true;
-    const multibody::Model model = multibody::ModelFromUrdfFile(a1::A1UrdfPath(), urdf);
-    FullBodyPlannerOptions full_body = planner;
-    full_body.full_body.dt = options.dt;
-    full_body.full_body.solver.max_wall_time_s = options.full_body_max_wall_time_s;
-    if (options.progress) full_body.full_body.solver.iteration_callback = Progress("full body");
-    const opt::FullBodyResult result = PlanFullBody(model, task, plans.srb, full_body);
-    if (options.progress) std::fprintf(stderr, "\n");
-    plans.full_body_summary = FullBodySummary(result);
-    plans.joint_plan = result.plan;
-    opt::SaveJointPlan(plans.joint_plan, (dir / "joint_plan.json").string());
-    WriteJointPlanCsv(dir.string(), plans.joint_plan);
+nlohmann::ordered_json FullBodySummary(const opt::JointPlan& plan) {
+  if (plan.num_knots() == 0) return nullptr;
+  const opt::FullBodySolveReport& r = plan.report;
+  nlohmann::ordered_json j;
+  j["status"] = r.status;
+  j["success"] = plan.ok();
+  if (!plan.ok()) j["failure"] = r.failure;
+  j["solve_time_s"] = r.solve_time_s;
+  j["iterations"] = r.iterations;
+  j["max_torque_nm"] = plan.joint_torques.size() ? plan.joint_torques.cwiseAbs().maxCoeff() : 0.0;
+  j["max_joint_speed_rad_s"] =
+      plan.v.size() ? plan.v.bottomRows(plan.num_joints()).cwiseAbs().maxCoeff() : 0.0;
+  j["knots"] = plan.num_knots();
+  j["dt_s"] = plan.dt;
+  j["derivative_time_s"] = r.derivative_time_s;
+  j["value_time_s"] = r.value_time_s;
+  j["max_constraint_violation"] = r.max_constraint_violation;
+  j["max_dynamics_residual"] = r.max_dynamics_residual;
+  j["from_cache"] = r.from_cache;
+  return j;
+}
+
+JumpSimulationOptions RunSimulationOptions(const JumpRunOptions& options) {
+  JumpSimulationOptions simulation = options.simulation;
+  simulation.pipeline.srb.knot_scale = options.knot_scale;
+  opt::FullBodyOptions& full_body = simulation.pipeline.full_body.full_body;
+  full_body.dt = options.dt;
+  full_body.solver.max_wall_time_s = options.full_body_max_wall_time_s;
+  return simulation;
+}
+
+JumpRun RunJump(const opt::JumpTask& task, const JumpRunOptions& options, bool simulate) {
+  const fs::path dir(options.out_dir);
+  // The task as the run read it: the file itself (with its comments), or the task written out.
+  if (!task.source.empty()) {
+    WriteFileAtomically((dir / "task.yaml").string(), ReadFile(task.source));
+  } else {
+    WriteFileAtomically((dir / "task.yaml").string(), opt::JumpTaskToYaml(task));
   }
-  nlohmann::json saved;
-  saved["key"] = plans.ok() ? key : "";  // a failed solve is tried again next time
-  saved["srb"] = plans.srb_summary;
-  saved["full_body"] = plans.full_body_summary;
-  opt::WriteJsonFile(saved, plans_file.string());
-  return plans;
+  auto cache = std::make_shared<RunFolderPlanCache>(options.out_dir, options.use_cache);
+  JumpSimulationOptions simulation = RunSimulationOptions(options);
+  simulation.pipeline.plan_cache = cache;
+  std::optional<ProgressLine> progress;
+  if (options.progress) {
+    progress.emplace();
+    simulation.pipeline.srb.solver.iteration_callback = progress->Stage("SRB timing");
+    simulation.pipeline.full_body.full_body.solver.iteration_callback =
+        progress->Stage("full body");
+  }
+  JumpSimulation jump(task, simulation);
+  JumpRun run;
+  try {
+    run.plans.srb = jump.srb_plan();
+    run.plans.joint_plan = jump.joint_plan();
+  } catch (const std::runtime_error& e) {
+    // A failed solve: the planners stored what they had (the failed plan) in the folder.
+    run.plans.failure = e.what();
+    if (const std::optional<opt::SrbPlan> srb = cache->last_srb_plan()) run.plans.srb = *srb;
+    const std::optional<opt::JointPlan> joint = cache->last_joint_plan();
+    if (run.plans.srb.ok() && joint) run.plans.joint_plan = *joint;
+  }
+  progress.reset();
+  if (simulate && run.plans.ok()) run.simulation = jump.Run();
+  return run;
 }
 
 JumpPlans LoadJumpPlans(const std::string& dir, opt::JumpTask* task) {
@@ -250,11 +225,12 @@ JumpPlans LoadJumpPlans(const std::string& dir, opt::JumpTask* task) {
     JumpPlans plans;
     plans.srb = opt::LoadSrbPlan((d / "srb_plan.json").string());
     plans.joint_plan = opt::LoadJointPlan((d / "joint_plan.json").string());
-    const nlohmann::json saved = opt::ReadJsonFile((d / "plans.json").string());
-    plans.srb_summary = opt::JsonGet<nlohmann::json>(saved, "srb", (d / "plans.json").string());
-    plans.full_body_summary =
-        opt::JsonGet<nlohmann::json>(saved, "full_body", (d / "plans.json").string());
-    plans.from_cache = true;
+    plans.srb.report.from_cache = true;
+    plans.joint_plan.report.from_cache = true;
+    if (!plans.srb.ok()) plans.failure = (d / "srb_plan.json").string() + ": the plan failed";
+    if (!plans.joint_plan.ok()) {
+      plans.failure = (d / "joint_plan.json").string() + ": " + plans.joint_plan.report.failure;
+    }
     return plans;
   } catch (const std::exception& e) {
     throw BadInput(e.what());
@@ -317,6 +293,8 @@ nlohmann::ordered_json WriteSummary(const std::string& dir, const opt::JumpTask&
   nlohmann::ordered_json j;
   j["task"] = task.name;
   j["description"] = task.description;
+  j["caper_version"] = std::string(CaperVersion());
+  j["source_revision"] = std::string(CaperSourceRevision());
   j["feet"] = task.feet;
   j["joints"] = JointNames();
   j["limits"] = {{"torque_nm", a1.max_joint_torque}, {"joint_speed_rad_s", a1.max_joint_speed}};
@@ -332,9 +310,10 @@ nlohmann::ordered_json WriteSummary(const std::string& dir, const opt::JumpTask&
     platforms.push_back({{"name", p.name}, {"center", vec(p.center)}, {"size", vec(p.size)}});
   }
   j["terrain"] = {{"platforms", platforms}};
-  j["plans_from_cache"] = plans.from_cache;
-  j["srb"] = plans.srb_summary;
-  if (!plans.full_body_summary.is_null()) j["full_body"] = plans.full_body_summary;
+  j["plans_from_cache"] = plans.from_cache();
+  j["srb"] = SrbSummary(plans.srb);
+  if (plans.full_body_ran()) j["full_body"] = FullBodySummary(plans.joint_plan);
+  if (!plans.ok()) j["planning_failure"] = plans.failure;
   if (!simulation.is_null()) j["simulation"] = simulation;
   opt::WriteJsonFile(j, (fs::path(dir) / "summary.json").string());
   return j;

@@ -31,7 +31,9 @@ class FirstOrderKnotSet final : public ConstraintSet {
   using Function = AutoDiffFunction<Functor, kIn, kOut>;
   static constexpr bool kAnalyticJacobian =
       requires(const Functor& f, typename Function::Input x, typename Function::Output y,
-               typename Function::Jacobian jacobian) { f.ValueAndJacobian(0, x, y, jacobian); };
+               typename Function::Jacobian jacobian) {
+    f.ValueAndJacobian(0, x, y, jacobian);
+  };
 
   /// Throws std::invalid_argument if knot_inputs does not have kIn rows.
   FirstOrderKnotSet(std::string name, std::vector<std::string> variable_sets,

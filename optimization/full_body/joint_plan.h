@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "optimization/full_body/full_body_solve_report.h"
+
 namespace caper::opt {
 
 /// The full-body plan the jumping controller tracks: knots at a fixed step `dt` from t = 0,
@@ -24,7 +26,10 @@ struct JointPlan {
   /// T_posing: the time the pre-landing configuration starts (joint velocity references are zero
   /// from then on); the contact detector switches to landing only after it.
   double posing_time = 0.0;
+  FullBodySolveReport report;
 
+  /// Whether the plan may be tracked (report.failure is empty).
+  bool ok() const { return report.failure.empty(); }
   int num_knots() const { return static_cast<int>(q.cols()); }
   int num_joints() const { return static_cast<int>(joint_torques.rows()); }
   int num_feet() const { return static_cast<int>(feet.size()); }

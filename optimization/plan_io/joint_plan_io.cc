@@ -17,7 +17,17 @@ nlohmann::json JointPlanToJson(const JointPlan& plan) {
           {"joint_torques", MatrixToJson(plan.joint_torques)},
           {"foot_positions", MatrixToJson(plan.foot_positions)},
           {"foot_velocities", MatrixToJson(plan.foot_velocities)},
-          {"contact_forces", MatrixToJson(plan.contact_forces)}};
+          {"contact_forces", MatrixToJson(plan.contact_forces)},
+          {"report",
+           {{"failure", plan.report.failure},
+            {"status", plan.report.status},
+            {"solve_time_s", plan.report.solve_time_s},
+            {"iterations", plan.report.iterations},
+            {"objective", plan.report.objective},
+            {"max_constraint_violation", plan.report.max_constraint_violation},
+            {"max_dynamics_residual", plan.report.max_dynamics_residual},
+            {"derivative_time_s", plan.report.derivative_time_s},
+            {"value_time_s", plan.report.value_time_s}}}};
 }
 
 JointPlan JointPlanFromJson(const nlohmann::json& j, const std::string& source) {
@@ -37,6 +47,18 @@ JointPlan JointPlanFromJson(const nlohmann::json& j, const std::string& source) 
   plan.foot_positions = matrix("foot_positions", feet3);
   plan.foot_velocities = matrix("foot_velocities", feet3);
   plan.contact_forces = matrix("contact_forces", feet3);
+  const nlohmann::json report = JsonGet<nlohmann::json>(j, "report", source);
+  const std::string where = source + ": report";
+  FullBodySolveReport& r = plan.report;
+  r.failure = JsonGet<std::string>(report, "failure", where);
+  r.status = JsonGet<std::string>(report, "status", where);
+  r.solve_time_s = JsonGet<double>(report, "solve_time_s", where);
+  r.iterations = JsonGet<int>(report, "iterations", where);
+  r.objective = JsonGet<double>(report, "objective", where);
+  r.max_constraint_violation = JsonGet<double>(report, "max_constraint_violation", where);
+  r.max_dynamics_residual = JsonGet<double>(report, "max_dynamics_residual", where);
+  r.derivative_time_s = JsonGet<double>(report, "derivative_time_s", where);
+  r.value_time_s = JsonGet<double>(report, "value_time_s", where);
   const Eigen::Index k = plan.q.cols();
   if (!(plan.dt > 0.0)) throw std::invalid_argument(source + ": key 'dt' must be positive");
   if (k < 1) throw std::invalid_argument(source + ": key 'q' has no knots");

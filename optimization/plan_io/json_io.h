@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "framework/common/atomic_file.h"
+
 namespace caper::opt {
 
 inline nlohmann::json MatrixToJson(const Eigen::MatrixXd& m) {
@@ -69,13 +71,11 @@ T JsonGet(const nlohmann::json& j, const std::string& key, const std::string& so
   }
 }
 
-/// Writes j (nlohmann::json or ordered_json) to `path`, indented.
+/// Writes j (nlohmann::json or ordered_json) to `path`, indented, atomically (a reader sees the
+/// old file or the whole new one: WriteFileAtomically). Throws std::runtime_error naming the path.
 template <class Json>
 void WriteJsonFile(const Json& j, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot be written");
-  out << j.dump(1) << "\n";
-  if (!out) throw std::runtime_error(path + ": write failed");
+  WriteFileAtomically(path, j.dump(1) + "\n");
 }
 
 inline nlohmann::json ReadJsonFile(const std::string& path) {

@@ -27,6 +27,8 @@ struct SrbSolveReport {
   int num_variables = 0;
   int num_constraints = 0;
   int num_intervals = 0;
+  /// Answered by a plan cache, not solved now (never saved with the plan).
+  bool from_cache = false;
 };
 
 }  // namespace caper::opt

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "framework/core/diagram_builder.h"
 #include "framework/primitives/port_switch.h"
@@ -14,33 +15,48 @@
 #include "systems/controllers/landing_qp_controller.h"
 #include "systems/controllers/trajectory_interpolator.h"
 #include "systems/planners/full_body_planner.h"
+#include "systems/planners/plan_cache.h"
 #include "systems/plant/multibody_plant.h"
 
 namespace caper {
 
-/// Gains and settings of the Fig. 2 pipeline. The defaults are the A1's.
+/// Gains, rates and settings of the Fig. 2 pipeline, every one used as given (AddJumpPipeline
+/// overrides none). The defaults are the A1's.
 struct JumpPipelineOptions {
   opt::SrbTimingOptions srb;
   FullBodyPlannerOptions full_body;
-  /// Cartesian PD of the jumping controller (§III), per base-frame axis, every leg; 1 kHz.
+  /// Where the planners keep their plans (null: no cache, every diagram plans afresh).
+  std::shared_ptr<PlanCache> plan_cache;
+  /// The robot as the planners and controllers know it (null: the A1, a1::A1Model()). The plant
+  /// may differ (a payload, weaker motors): that is what a robustness trial is.
+  std::shared_ptr<const multibody::Model> model;
+  /// Rates (s): the reference interpolation and the Cartesian PD (§III: 1 kHz), the joint PD of
+  /// eq. (6) (10 kHz), the contact detector and the landing controller.
+  double interpolator_period = 1e-3;
+  double cartesian_pd_period = 1e-3;
+  double joint_pd_period = 1e-4;
+  double detector_period = 1e-3;
+  double landing_period = 1e-3;
+  /// Cartesian PD of the jumping controller (§III), per base-frame axis, every leg.
   Eigen::Vector3d cartesian_kp{400.0, 400.0, 400.0};  // N/m
   Eigen::Vector3d cartesian_kd{8.0, 8.0, 8.0};        // N·s/m
-  /// Joint PD of eq. (6), every joint; 10 kHz. Stiff, because in a two-leg push the trunk's
-  /// rotation about the line through the stance feet follows the joints only as closely as they
-  /// track: with (20, 0.8) the barrel roll lagged 13° at lift-off, the tilted leg forces pushed the
-  /// body the wrong way and it came down on its side; with (300, 3) it lands (measured, RESULTS;
-  /// (200, 2) touched a knee down on landing, (400, 4) landed 0.12 m off).
+  /// Joint PD of eq. (6), every joint. Stiff, because in a two-leg push the trunk's rotation
+  /// about the line through the stance feet follows the joints only as closely as they track:
+  /// softer gains let the barrel roll lag at lift-off and come down on its side (benchmarks/
+  /// RESULTS.md, "The pipeline in closed loop").
   double joint_kp = 300.0;         // N·m/rad
   double joint_kd = 3.0;           // N·m·s/rad
   double contact_threshold = 8.0;  // N: the detector's normal-force threshold
-  /// The landing QP. Its setpoint is the task's target and it holds the touchdown position; its
-  /// horizontal position gains are softer than the drop test's (60, 14): with those the lateral
-  /// jump stopped 0.17 m from the target and the forward jump fell; with (10, 10) the forward hop,
-  /// the lateral jump and the forward jump stop 0.02, 0.04 and 0.05 m from it (measured).
+  /// The landing QP. Its setpoint's (x, y, yaw) are the task's target (TaskLandingSetpoint), its
+  /// height `landing.setpoint.height` above the terrain there. It holds the touchdown position
+  /// (a landing controller stops the robot; the target check judges where the jump put it), with
+  /// horizontal position gains softer than the drop test's (60, 14), which pulled a jump that
+  /// fell short towards its target and tipped it over.
   LandingQpParameters landing = [] {
     LandingQpParameters p;
     p.kp_position.head<2>().setConstant(10.0);
     p.kd_position.head<2>().setConstant(10.0);
+    p.hold_touchdown_position = true;
     return p;
   }();
   MultibodyPlantConfig plant;
@@ -53,6 +69,12 @@ struct JumpPipelineBlocks {
   std::unique_ptr<System> full_body_planner;   ///< output `joint_plan`; input `srb_plan` if any
   std::unique_ptr<System> landing_controller;  ///< inputs `state`, `contact`, `q_des`; output `tau`
   std::unique_ptr<MultibodyPlant> plant;       ///< the A1 on the task's terrain by default
+  /// Inserted between the controller switch's `tau` and the plant's (same size in and out,
+  /// ports `u` and `y`): an actuation delay, a motor model. Null: wired straight.
+  std::unique_ptr<System> actuation;
+  /// Inserted between the plant's `state` and every controller's (ports `u` and `y`): what the
+  /// controllers sense, e.g. with noise. Null: the controllers read the plant's state.
+  std::unique_ptr<System> sensing;
 };
 
 /// The blocks of one pipeline inside the builder's diagram (owned by the diagram).
@@ -65,7 +87,11 @@ struct JumpPipeline {
   ContactDetector* detector = nullptr;
   System* landing_controller = nullptr;
   PortSwitch* controller_switch = nullptr;
+  System* actuation = nullptr;  ///< null when not inserted
+  System* sensing = nullptr;    ///< null when not inserted
   MultibodyPlant* plant = nullptr;
+  /// The state the controllers read: the sensing block's `y`, else the plant's `state`.
+  const OutputPort* sensed_state = nullptr;
 };
 
 /// The paper's Fig. 2 for `task`, added to `builder`:
@@ -75,11 +101,12 @@ struct JumpPipeline {
 ///   joint_pd (10 kHz, eq. 6, also q_des, v_des) ─tau→ controller_switch[jumping]
 ///   landing_controller (1 kHz QP; contact, q_des) ─tau→ controller_switch[landing]
 ///   plant ─contact_forces→ detector (posing_time from the interpolator) ─mode→ controller_switch
-///   controller_switch ─tau→ plant ─state→ cartesian_pd, joint_pd, landing_controller
-///
-/// The landing setpoint is the task's target: its (x, y), the yaw of R_start·Exp(φ) and the
-/// standing height above the terrain there. Set the plant's initial state with
-/// SetJumpInitialState once the diagram is built.
+///   controller_switch ─tau→ [actuation] → plant ─state→ [sensing] → cartesian_pd, joint_pd,
+///   landing_controller
+/// (the rates are the options'; the bracketed blocks only when given). The planners and the
+/// controllers know the robot as options.model; the plant is blocks.plant, or the A1 on the
+/// task's terrain with options.plant. Set the plant's initial state with SetJumpInitialState once
+/// the diagram is built.
 /// Throws what the blocks throw, and std::invalid_argument (from the builder) naming the block and
 /// port when a replacement block lacks a port the pipeline wires.
 JumpPipeline AddJumpPipeline(DiagramBuilder* builder, const opt::JumpTask& task,
@@ -90,9 +117,11 @@ JumpPipeline AddJumpPipeline(DiagramBuilder* builder, const opt::JumpTask& task,
 /// `standing_height` above the terrain.
 LandingSetpoint TaskLandingSetpoint(const opt::JumpTask& task, double standing_height);
 
-/// Puts the plant of `pipeline` at the plan's first configuration, at rest. Evaluates the
-/// `joint_plan` output (running the planners if they have not run). `root` is the diagram's
-/// context.
-void SetJumpInitialState(const Diagram& diagram, const JumpPipeline& pipeline, Context* root);
+/// Puts the plant of `pipeline` at the plan's first configuration, at rest, displaced by
+/// `offset` (the whole robot: base position + offset.translation(), base rotation
+/// offset.linear() · R, joints unchanged). Evaluates the `joint_plan` output (running the
+/// planners if they have not run). `root` is the diagram's context.
+void SetJumpInitialState(const Diagram& diagram, const JumpPipeline& pipeline, Context* root,
+                         const Eigen::Isometry3d& offset = Eigen::Isometry3d::Identity());
 
 }  // namespace caper

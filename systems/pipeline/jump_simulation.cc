@@ -23,52 +23,102 @@ double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
 
-JumpSimulationResult SimulateJump(const opt::JumpTask& task, const opt::SrbPlan& srb_plan,
-                                  const opt::JointPlan& joint_plan,
-                                  const JumpSimulationOptions& options, JumpPipelineBlocks blocks) {
-  if (joint_plan.num_knots() < 2) {
-    throw std::invalid_argument("SimulateJump: task '" + task.name + "': the joint plan is empty");
-  }
-  DiagramBuilder builder("jump_" + task.name);
-  blocks.srb_planner = std::make_unique<ConstantValueSource<opt::SrbPlan>>(srb_plan, "srb_plan");
-  blocks.full_body_planner =
-      std::make_unique<ConstantValueSource<opt::JointPlan>>(joint_plan, "joint_plan");
-  const JumpPipeline p = AddJumpPipeline(&builder, task, std::move(blocks), options.pipeline);
+struct JumpSimulation::Impl {
+  opt::JumpTask task;
+  JumpSimulationOptions options;
+  std::unique_ptr<Diagram> diagram;
+  JumpPipeline p;
+  std::unique_ptr<Simulator> simulator;
+  VectorLogSink* log_state = nullptr;
+  VectorLogSink* log_q_des = nullptr;
+  VectorLogSink* log_v_des = nullptr;
+  VectorLogSink* log_tau_des = nullptr;
+  VectorLogSink* log_tau = nullptr;
+  VectorLogSink* log_forces = nullptr;
+  VectorLogSink* log_mode = nullptr;
+  VectorLogSink* log_contact = nullptr;
+  bool ran = false;
 
-  const double horizon = joint_plan.duration() + options.touchdown_wait + options.settle_time;
-  const int reserve = static_cast<int>(horizon / options.log_period) + 16;
+  VectorLog Log(const VectorLogSink* sink) const {
+    return sink->GetLog(diagram->GetSubsystemContext(*sink, simulator->get_context()));
+  }
+};
+
+JumpSimulation::JumpSimulation(const opt::JumpTask& task, const JumpSimulationOptions& options,
+                               JumpPipelineBlocks blocks)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.task = task;
+  m.options = options;
+  DiagramBuilder builder("jump_" + task.name);
+  m.p = AddJumpPipeline(&builder, task, std::move(blocks), options.pipeline);
+  // Room for the samples of a plan up to 5 s, so that logging does not allocate in the loop.
+  const int reserve =
+      static_cast<int>((5.0 + options.touchdown_wait + options.settle_time) / options.log_period);
   const auto add_log = [&](const char* name, const OutputPort& port) {
     auto* sink = builder.AddNamedSystem(
         name, std::make_unique<VectorLogSink>(port.size(), options.log_period, reserve));
     builder.Connect(port, sink->get_input_port(0));
     return sink;
   };
-  const int nq = static_cast<int>(p.plant->model().nq);
-  VectorLogSink* log_state = add_log("log_state", p.plant->GetOutputPort("state"));
-  VectorLogSink* log_q_des = add_log("log_q_des", p.interpolator->GetOutputPort("q_des"));
-  VectorLogSink* log_v_des = add_log("log_v_des", p.interpolator->GetOutputPort("v_des"));
-  VectorLogSink* log_tau_des = add_log("log_tau_des", p.interpolator->GetOutputPort("tau_des"));
-  VectorLogSink* log_tau = add_log("log_tau", p.controller_switch->GetOutputPort("y"));
-  VectorLogSink* log_forces =
-      add_log("log_contact_forces", p.plant->GetOutputPort("contact_forces"));
-  VectorLogSink* log_mode = add_log("log_mode", p.detector->GetOutputPort("mode"));
-  VectorLogSink* log_contact = add_log("log_contact", p.detector->GetOutputPort("contact"));
-  const std::unique_ptr<Diagram> diagram = builder.Build();
+  const JumpPipeline& p = m.p;
+  m.log_state = add_log("log_state", p.plant->GetOutputPort("state"));
+  m.log_q_des = add_log("log_q_des", p.interpolator->GetOutputPort("q_des"));
+  m.log_v_des = add_log("log_v_des", p.interpolator->GetOutputPort("v_des"));
+  m.log_tau_des = add_log("log_tau_des", p.interpolator->GetOutputPort("tau_des"));
+  m.log_tau = add_log("log_tau", p.controller_switch->GetOutputPort("y"));
+  m.log_forces = add_log("log_contact_forces", p.plant->GetOutputPort("contact_forces"));
+  m.log_mode = add_log("log_mode", p.detector->GetOutputPort("mode"));
+  m.log_contact = add_log("log_contact", p.detector->GetOutputPort("contact"));
+  m.diagram = builder.Build();
+  m.simulator = std::make_unique<Simulator>(*m.diagram);
+  m.simulator->set_integrator(MakePlantIntegrator(options.integrator));
+}
 
-  Simulator simulator(*diagram);
-  simulator.set_integrator(MakePlantIntegrator(options.integrator));
+JumpSimulation::~JumpSimulation() = default;
+
+const Diagram& JumpSimulation::diagram() const { return *impl_->diagram; }
+const JumpPipeline& JumpSimulation::pipeline() const { return impl_->p; }
+Context& JumpSimulation::context() { return impl_->simulator->get_mutable_context(); }
+
+const opt::SrbPlan& JumpSimulation::srb_plan() {
+  const System& planner = *impl_->p.srb_planner;
+  return planner.GetOutputPort("srb_plan")
+      .Eval<opt::SrbPlan>(impl_->diagram->GetSubsystemContext(planner, context()));
+}
+
+const opt::JointPlan& JumpSimulation::joint_plan() {
+  const System& planner = *impl_->p.full_body_planner;
+  return planner.GetOutputPort("joint_plan")
+      .Eval<opt::JointPlan>(impl_->diagram->GetSubsystemContext(planner, context()));
+}
+
+JumpSimulationResult JumpSimulation::Run(const Eigen::Isometry3d& initial_offset) {
+  Impl& m = *impl_;
+  if (m.ran) throw std::logic_error("JumpSimulation::Run: task '" + m.task.name + "' ran already");
+  m.ran = true;
+  const opt::JumpTask& task = m.task;
+  const JumpSimulationOptions& options = m.options;
+  const JumpPipeline& p = m.p;
+  const opt::JointPlan& plan = joint_plan();
+  if (plan.num_knots() < 2) {
+    throw std::invalid_argument("JumpSimulation: task '" + task.name +
+                                "': the joint plan is empty");
+  }
+  Simulator& simulator = *m.simulator;
   Context& root = simulator.get_mutable_context();
-  SetJumpInitialState(*diagram, p, &root);
+  SetJumpInitialState(*m.diagram, p, &root, initial_offset);
 
   const LandingSetpoint setpoint =
       TaskLandingSetpoint(task, options.pipeline.landing.setpoint.height);
   JumpOutcome out;
-  const Context& plant_context = diagram->GetSubsystemContext(*p.plant, root);
-  const Context& detector_context = diagram->GetSubsystemContext(*p.detector, root);
+  const Context& plant_context = m.diagram->GetSubsystemContext(*p.plant, root);
+  const Context& detector_context = m.diagram->GetSubsystemContext(*p.detector, root);
   const OutputPort& state_port = p.plant->GetOutputPort("state");
   const OutputPort& body_contact_port = p.plant->GetOutputPort("body_contact");
   const OutputPort& mode_port = p.detector->GetOutputPort("mode");
-  const double give_up = joint_plan.duration() + options.touchdown_wait;
+  const double give_up = plan.duration() + options.touchdown_wait;
+  const double horizon = give_up + options.settle_time;
   simulator.set_monitor([&](const Context& context) {
     const double t = context.get_time();
     if (body_contact_port.EvalVector(plant_context)[0] > 0.5) out.body_contact = true;
@@ -93,6 +143,7 @@ JumpSimulationResult SimulateJump(const opt::JumpTask& task, const opt::SrbPlan&
 
   // The landing, judged at the end of the run.
   const Eigen::VectorXd x = state_port.EvalVector(plant_context);
+  const int nq = static_cast<int>(p.plant->model().nq);
   const Eigen::VectorXd q = x.head(nq);
   multibody::Data data(p.plant->model());
   const Eigen::Vector3d com = multibody::CenterOfMass(p.plant->model(), data, q);
@@ -102,14 +153,14 @@ JumpSimulationResult SimulateJump(const opt::JumpTask& task, const opt::SrbPlan&
   out.final_tilt_deg = TiltDeg(rotation);
 
   JumpSimulationResult result;
-  result.logs.state = log_state->GetLog(diagram->GetSubsystemContext(*log_state, root));
-  result.logs.q_des = log_q_des->GetLog(diagram->GetSubsystemContext(*log_q_des, root));
-  result.logs.v_des = log_v_des->GetLog(diagram->GetSubsystemContext(*log_v_des, root));
-  result.logs.tau_des = log_tau_des->GetLog(diagram->GetSubsystemContext(*log_tau_des, root));
-  result.logs.tau = log_tau->GetLog(diagram->GetSubsystemContext(*log_tau, root));
-  result.logs.contact_forces = log_forces->GetLog(diagram->GetSubsystemContext(*log_forces, root));
-  result.logs.mode = log_mode->GetLog(diagram->GetSubsystemContext(*log_mode, root));
-  result.logs.contact = log_contact->GetLog(diagram->GetSubsystemContext(*log_contact, root));
+  result.logs.state = m.Log(m.log_state);
+  result.logs.q_des = m.Log(m.log_q_des);
+  result.logs.v_des = m.Log(m.log_v_des);
+  result.logs.tau_des = m.Log(m.log_tau_des);
+  result.logs.tau = m.Log(m.log_tau);
+  result.logs.contact_forces = m.Log(m.log_forces);
+  result.logs.mode = m.Log(m.log_mode);
+  result.logs.contact = m.Log(m.log_contact);
   // The torque log holds what the plant applies: the command saturated at the effort limits as the
   // plant saturates it (the command itself can exceed them at an impact).
   if (options.pipeline.plant.effort_limits) {
@@ -143,6 +194,23 @@ JumpSimulationResult SimulateJump(const opt::JumpTask& task, const opt::SrbPlan&
   out.success = out.failure.empty();
   result.outcome = out;
   return result;
+}
+
+JumpSimulationResult SimulateJump(const opt::JumpTask& task, const opt::SrbPlan& srb_plan,
+                                  const opt::JointPlan& joint_plan,
+                                  const JumpSimulationOptions& options, JumpPipelineBlocks blocks) {
+  if (joint_plan.num_knots() < 2) {
+    throw std::invalid_argument("SimulateJump: task '" + task.name + "': the joint plan is empty");
+  }
+  if (!joint_plan.ok()) {
+    throw std::invalid_argument("SimulateJump: task '" + task.name +
+                                "': the joint plan failed: " + joint_plan.report.failure);
+  }
+  blocks.srb_planner = std::make_unique<ConstantValueSource<opt::SrbPlan>>(srb_plan, "srb_plan");
+  blocks.full_body_planner =
+      std::make_unique<ConstantValueSource<opt::JointPlan>>(joint_plan, "joint_plan");
+  JumpSimulation simulation(task, options, std::move(blocks));
+  return simulation.Run();
 }
 
 }  // namespace caper

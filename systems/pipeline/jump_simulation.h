@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "framework/primitives/vector_log.h"
@@ -18,8 +19,8 @@ struct JumpSimulationOptions {
   double settle_time = 1.0;     ///< s after touchdown at which the landing is judged
   double touchdown_wait = 1.5;  ///< s after the plan's end without touchdown: a failure
   double log_period = 1e-3;     ///< s
-  /// The success criteria of a jump (issue #6): 1 s after touchdown, the trunk tilt, the COM's
-  /// distance from the target and the heading error within these, and no body contact.
+  /// The success criteria of a jump: 1 s after touchdown, the trunk tilt, the COM's distance
+  /// from the target and the heading error within these, and no body contact.
   double max_tilt_deg = 10.0;
   double max_position_error_m = 0.1;
   double max_yaw_error_deg = 10.0;
@@ -57,12 +58,45 @@ struct JumpSimulationResult {
   JumpLogs logs;
 };
 
-/// Runs the Fig. 2 closed loop on given plans: the pipeline of AddJumpPipeline with both planners
-/// replaced by constant sources of `srb_plan` and `joint_plan` (so a cached or hand-made plan runs
-/// exactly like a fresh one), from the plan's first configuration at rest, until `settle_time`
-/// after touchdown (or `touchdown_wait` after the plan's end if it never lands), logging every
-/// `log_period`. `blocks` may replace the landing controller or the plant (its planner entries are
-/// ignored). Throws std::invalid_argument for an empty plan, and what the blocks throw.
+/// The Fig. 2 closed loop for one jump: the diagram of AddJumpPipeline (with `blocks`) plus the
+/// 1 kHz logs, in one context. The planners run inside it, when their plans are first asked for
+/// (srb_plan(), joint_plan() or Run()); with options.pipeline.plan_cache they answer from it when
+/// they can. Not copyable; one Run per object.
+class JumpSimulation {
+ public:
+  /// Builds the diagram. Throws what AddJumpPipeline throws.
+  explicit JumpSimulation(const opt::JumpTask& task, const JumpSimulationOptions& options = {},
+                          JumpPipelineBlocks blocks = {});
+  ~JumpSimulation();
+  JumpSimulation(const JumpSimulation&) = delete;
+  JumpSimulation& operator=(const JumpSimulation&) = delete;
+
+  const Diagram& diagram() const;
+  const JumpPipeline& pipeline() const;
+  Context& context();
+
+  /// The planners' plans (planned on the first call). Throws what the planners throw: a failed
+  /// solve as std::runtime_error naming the block and the solver's status.
+  const opt::SrbPlan& srb_plan();
+  const opt::JointPlan& joint_plan();
+
+  /// Runs the loop from the plan's first configuration at rest (displaced by `initial_offset`,
+  /// see SetJumpInitialState) until options.settle_time after touchdown, or touchdown_wait after
+  /// the plan's end if it never lands, logging every log_period, and judges the landing.
+  /// Throws what the planners and blocks throw; std::invalid_argument for an empty plan;
+  /// std::logic_error when called twice.
+  JumpSimulationResult Run(const Eigen::Isometry3d& initial_offset = Eigen::Isometry3d::Identity());
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The loop on given plans: JumpSimulation with both planners replaced by constant sources of
+/// `srb_plan` and `joint_plan` (`caper simulate` on a run folder's plans, a hand-made plan).
+/// `blocks` may replace the landing controller, the plant, the actuation or the sensing (its
+/// planner entries are ignored). Throws std::invalid_argument for an empty plan, and what the
+/// blocks throw.
 JumpSimulationResult SimulateJump(const opt::JumpTask& task, const opt::SrbPlan& srb_plan,
                                   const opt::JointPlan& joint_plan,
                                   const JumpSimulationOptions& options = {},

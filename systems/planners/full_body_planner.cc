@@ -9,6 +9,7 @@
 #include "models/multibody/leg_inverse_kinematics.h"
 #include "optimization/full_body/full_body_reference.h"
 #include "systems/controllers/leg_kinematics.h"
+#include "systems/planners/plan_key.h"
 
 namespace caper {
 
@@ -18,8 +19,23 @@ opt::FullBodyResult PlanFullBody(const multibody::Model& model, const opt::JumpT
   const opt::FullBodyReference reference =
       opt::FullBodyReference::FromSrbPlan(srb_plan, a1::A1Parameters{}.foot_radius);
   opt::FullBodyResult result = opt::SolveFullBody(model, task, reference, options.full_body);
-  result.plan.task = task.name;
-  if (result.ok()) ApplyLandingExtension(model, options, &result.plan);
+  opt::JointPlan& plan = result.plan;
+  plan.task = task.name;
+  const opt::SolverResult& r = result.solver;
+  opt::FullBodySolveReport& report = plan.report;
+  report.status = r.success ? "ok" : r.backend_status;
+  report.solve_time_s = r.wall_time_s;
+  report.iterations = r.iterations;
+  report.objective = r.objective;
+  report.max_constraint_violation = r.max_constraint_violation;
+  report.max_dynamics_residual = result.max_dynamics_residual;
+  report.derivative_time_s = result.evaluation.derivative_s;
+  report.value_time_s = result.evaluation.value_s;
+  if (!result.ok()) {
+    report.failure = "the full-body optimization failed: " + r.backend_status + " (status " +
+                     opt::ToString(r.status) + ", " + std::to_string(r.iterations) + " iterations)";
+  }
+  if (result.ok()) ApplyLandingExtension(model, options, &plan);
   return result;
 }
 
@@ -74,8 +90,8 @@ void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerO
 }
 
 FullBodyPlanner::FullBodyPlanner(const multibody::Model& model, const opt::JumpTask& task,
-                                 FullBodyPlannerOptions options)
-    : model_(model), options_(std::move(options)) {
+                                 FullBodyPlannerOptions options, std::shared_ptr<PlanCache> cache)
+    : model_(model), options_(std::move(options)), cache_(std::move(cache)) {
   set_name("full_body_planner");
   DeclareAbstractInputPort<opt::SrbPlan>("srb_plan");
   DeclareAbstractParameter(task);
@@ -96,13 +112,19 @@ void FullBodyPlanner::SetTask(Context* context, const opt::JumpTask& task) const
 void FullBodyPlanner::CalcPlan(const Context& context, opt::JointPlan* plan) const {
   const opt::JumpTask& task = GetTask(context);
   const opt::SrbPlan& srb_plan = get_input_port(0).Eval<opt::SrbPlan>(context);
+  const std::string key = cache_ ? JointPlanKey(model_, task, srb_plan, options_) : std::string();
+  if (cache_) {
+    if (std::optional<opt::JointPlan> cached = cache_->FindJointPlan(key)) {
+      *plan = std::move(*cached);
+      plan->report.from_cache = true;
+      return;
+    }
+  }
   opt::FullBodyResult result = PlanFullBody(model_, task, srb_plan, options_);
+  if (cache_) cache_->StoreJointPlan(key, result.plan);
   if (!result.ok()) {
-    const opt::SolverResult& r = result.solver;
     throw std::runtime_error("FullBodyPlanner '" + get_name() + "': task '" + task.name +
-                             "': the full-body optimization failed: " + r.backend_status +
-                             " (status " + opt::ToString(r.status) + ", " +
-                             std::to_string(r.iterations) + " iterations)");
+                             "': " + result.plan.report.failure);
   }
   *plan = std::move(result.plan);
 }

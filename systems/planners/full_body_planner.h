@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include "optimization/full_body/solve_full_body.h"
 #include "optimization/jump_task/jump_task.h"
 #include "optimization/srb_timing/srb_plan.h"
+#include "systems/planners/plan_cache.h"
 
 namespace caper {
 
@@ -45,7 +47,10 @@ void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerO
 /// for its task, referenced and initialized from the SRB plan on its input, and offers the joint
 /// plan the controllers track (samples every dt: the task's, 10 ms unless it says, or the
 /// smallest of its phase_dt steps). The plan is
-/// computed when first asked for and cached until the input plan or the task changes.
+/// computed when first asked for and cached until the input plan or the task changes. With a
+/// PlanCache the block asks it first, under JointPlanKey (plan_key.h: the model, the task, the
+/// input plan's content, the options), and stores what it solved, failed or not; a plan from the
+/// cache has report.from_cache set. Progress: the options' full_body.solver.iteration_callback.
 ///
 /// Ports: input `srb_plan` (abstract opt::SrbPlan); output `joint_plan` (abstract
 /// opt::JointPlan; depends on the input and the parameters).
@@ -55,7 +60,7 @@ void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerO
 class FullBodyPlanner final : public LeafSystem {
  public:
   FullBodyPlanner(const multibody::Model& model, const opt::JumpTask& task,
-                  FullBodyPlannerOptions options = {});
+                  FullBodyPlannerOptions options = {}, std::shared_ptr<PlanCache> cache = nullptr);
 
   const opt::JumpTask& GetTask(const Context& context) const;
   void SetTask(Context* context, const opt::JumpTask& task) const;
@@ -64,6 +69,7 @@ class FullBodyPlanner final : public LeafSystem {
   void CalcPlan(const Context& context, opt::JointPlan* plan) const;
   multibody::Model model_;
   FullBodyPlannerOptions options_;
+  std::shared_ptr<PlanCache> cache_;
 };
 
 }  // namespace caper

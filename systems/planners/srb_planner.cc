@@ -3,11 +3,13 @@
 #include <stdexcept>
 
 #include "optimization/srb_timing/solve_srb_timing.h"
+#include "systems/planners/plan_key.h"
 
 namespace caper {
 
-SrbPlanner::SrbPlanner(const opt::JumpTask& task, opt::SrbTimingOptions options)
-    : options_(std::move(options)) {
+SrbPlanner::SrbPlanner(const opt::JumpTask& task, opt::SrbTimingOptions options,
+                       std::shared_ptr<PlanCache> cache)
+    : options_(std::move(options)), cache_(std::move(cache)) {
   set_name("srb_planner");
   DeclareAbstractParameter(task);
   DeclareAbstractOutputPort("srb_plan", opt::SrbPlan{}, &SrbPlanner::CalcPlan,
@@ -26,7 +28,16 @@ void SrbPlanner::SetTask(Context* context, const opt::JumpTask& task) const {
 
 void SrbPlanner::CalcPlan(const Context& context, opt::SrbPlan* plan) const {
   const opt::JumpTask& task = GetTask(context);
+  const std::string key = cache_ ? SrbPlanKey(task, options_) : std::string();
+  if (cache_) {
+    if (std::optional<opt::SrbPlan> cached = cache_->FindSrbPlan(key)) {
+      *plan = std::move(*cached);
+      plan->report.from_cache = true;
+      return;
+    }
+  }
   *plan = opt::SolveSrbTiming(task, options_);
+  if (cache_) cache_->StoreSrbPlan(key, *plan);
   if (!plan->ok()) {
     const opt::SrbSolveReport& r = plan->report;
     throw std::runtime_error("SrbPlanner '" + get_name() + "': task '" + task.name +

@@ -62,7 +62,7 @@ TEST(RunCommandTest, ForwardHopEndToEnd) {
   {
     SCOPED_TRACE("the run folder has the logs at 1 kHz");
     for (const char* file :
-         {"summary.json", "task.yaml", "srb_plan.json", "joint_plan.json", "plans.json",
+         {"summary.json", "task.yaml", "srb_plan.json", "joint_plan.json", "joint_plan.csv",
           "state.csv", "reference.csv", "torque.csv", "contact_forces.csv", "mode.csv"}) {
       EXPECT_TRUE(fs::exists(out / file)) << file;
     }
@@ -84,17 +84,23 @@ TEST(RunCommandTest, ForwardHopEndToEnd) {
     EXPECT_TRUE(nlohmann::json::parse(r.out)["simulation"]["success"].get<bool>());
   }
   {
-    SCOPED_TRACE("the cache is used until the task file changes");
+    SCOPED_TRACE("the cache is used until the task changes (not its comments)");
+    std::ofstream(task, std::ios::app) << "# a comment is not a different task\n";
     const CliResult again = RunCaper(run);
     ASSERT_EQ(again.code, 0) << again.err;
     const nlohmann::json a = nlohmann::json::parse(again.out);
     EXPECT_TRUE(a["plans_from_cache"].get<bool>());
     EXPECT_EQ(a["full_body"]["iterations"], s["full_body"]["iterations"]);
-    std::ofstream(task, std::ios::app) << "# changed\n";
+    EXPECT_EQ(a["simulation"]["final_position_error_m"], s["simulation"]["final_position_error_m"]);
+    // The full-body weights change the full-body plan only: the SRB plan is still reused.
+    std::ofstream(task, std::ios::app) << "  weights: {torque: 0.002}\n";
     const CliResult changed =
         RunCaper("optimize " + task.string() + " --out " + out.string() + " --json");
     ASSERT_EQ(changed.code, 0) << changed.err;
-    EXPECT_FALSE(nlohmann::json::parse(changed.out)["plans_from_cache"].get<bool>());
+    const nlohmann::json c = nlohmann::json::parse(changed.out);
+    EXPECT_FALSE(c["plans_from_cache"].get<bool>());
+    EXPECT_TRUE(c["srb"]["from_cache"].get<bool>());
+    EXPECT_FALSE(c["full_body"]["from_cache"].get<bool>());
   }
   fs::remove_all(dir);
 }

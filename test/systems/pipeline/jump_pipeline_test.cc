@@ -171,5 +171,33 @@ TEST(JumpPipelineTest, AReplacementWithoutThePortsIsNamed) {
   }
 }
 
+TEST(JumpPipelineTest, TheRatesAndTheLandingOptionsAreUsedAsGiven) {
+  DiagramBuilder builder("pipeline");
+  JumpPipelineBlocks blocks;
+  blocks.srb_planner =
+      std::make_unique<ConstantValueSource<opt::SrbPlan>>(opt::SrbPlan{}, "srb_plan");
+  blocks.full_body_planner =
+      std::make_unique<ConstantValueSource<opt::JointPlan>>(opt::JointPlan{}, "joint_plan");
+  JumpPipelineOptions options;
+  options.interpolator_period = 2e-3;
+  options.cartesian_pd_period = 2e-3;
+  options.joint_pd_period = 5e-4;
+  options.detector_period = 4e-3;
+  options.landing_period = 4e-3;
+  options.landing.hold_touchdown_position = false;
+  const JumpPipeline p = AddJumpPipeline(&builder, StandTask(), std::move(blocks), options);
+  const auto period_ns = [](const System* system) {
+    return dynamic_cast<const LeafSystem&>(*system).periodic_events().at(0).period_ns;
+  };
+  EXPECT_EQ(period_ns(p.interpolator), 2'000'000);
+  EXPECT_EQ(period_ns(p.cartesian_pd), 2'000'000);
+  EXPECT_EQ(period_ns(p.joint_pd), 500'000);
+  EXPECT_EQ(period_ns(p.detector), 4'000'000);
+  EXPECT_EQ(period_ns(p.landing_controller), 4'000'000);
+  const auto& landing = dynamic_cast<const LandingQpController&>(*p.landing_controller);
+  EXPECT_FALSE(landing.parameters().hold_touchdown_position);
+  EXPECT_TRUE(JumpPipelineOptions{}.landing.hold_touchdown_position);  // the pipeline's default
+}
+
 }  // namespace
 }  // namespace caper
