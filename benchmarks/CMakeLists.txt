@@ -22,3 +22,8 @@ caper_set_warnings(bench_full_body)
 add_executable(landing_capacity landing_capacity.cc)
 target_link_libraries(landing_capacity PRIVATE caper_models)
 caper_set_warnings(landing_capacity)
+
+# The Fig. 2 closed loop's real-time factor per plant integrator: a plain timing program.
+add_executable(bench_closed_loop bench_closed_loop.cc)
+target_link_libraries(bench_closed_loop PRIVATE caper_systems)
+caper_set_warnings(bench_closed_loop)

@@ -331,9 +331,12 @@ std::vector<IntegratorRow> IntegratorAblation(const opt::JumpTask& task, const o
                                               const opt::JointPlan& joint_plan,
                                               const AblationOptions& options) {
   std::vector<IntegratorRow> rows;
-  for (const PlantIntegrator kind :
-       {PlantIntegrator::kRk4, PlantIntegrator::kArkodeExplicit,
-        PlantIntegrator::kArkodeExplicitMaxStep, PlantIntegrator::kCvodeBdf}) {
+  // The default first: the row the others are compared with.
+  std::vector<PlantIntegrator> kinds{kDefaultPlantIntegrator};
+  for (const PlantIntegrator kind : AllPlantIntegrators()) {
+    if (kind != kDefaultPlantIntegrator) kinds.push_back(kind);
+  }
+  for (const PlantIntegrator kind : kinds) {
     JumpSimulationOptions simulation = options.simulation;
     simulation.integrator = kind;  // THE SWAP: the plant's integrator.
     rows.push_back(

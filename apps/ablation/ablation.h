@@ -1,6 +1,6 @@
 #pragma once
 
-// The ablations of issue #7 (the paper's §IV-B comparisons and a few more): each one is the
+// The ablations (the paper's §IV-B comparisons and a few more): each one is the
 // standard Fig. 2 pipeline (AddJumpPipeline / SimulateJump) with one block swapped through
 // JumpPipelineBlocks, everything else the same; the line that swaps is marked "THE SWAP" in
 // ablation.cc. Each returns typed rows (what the tests assert on) and can be turned into an
@@ -121,6 +121,7 @@ struct IntegratorRow {
   std::string integrator;
   JumpOutcome outcome;
 };
+/// The closed loop on the same plans with every PlantIntegrator, the default first.
 std::vector<IntegratorRow> IntegratorAblation(const opt::JumpTask& task, const opt::SrbPlan& srb,
                                               const opt::JointPlan& joint_plan,
                                               const AblationOptions& options);

@@ -25,7 +25,7 @@ struct AblateArguments {
 };
 
 // Default task per ablation: the paper's jump for its comparison where it runs in closed loop,
-// else the lateral jump (the paper's task that lands today).
+// else the lateral jump (the paper's shortest jump to plan, and it lands).
 std::string DefaultTask(const std::string& kind) {
   if (kind == "timing") return "forward_jump";
   if (kind == "model") return "spin_jump_90";

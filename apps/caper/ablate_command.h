@@ -4,8 +4,8 @@
 
 namespace caper::cli {
 
-/// `caper ablate timing|model|landing|integrator|solver|plant [TASK] --out DIR`: one ablation of
-/// issue #7 (apps/ablation/ablation.h: the Fig. 2 pipeline with one block swapped), written
+/// `caper ablate timing|model|landing|integrator|solver|plant [TASK] --out DIR`: one of the
+/// ablations (apps/ablation/ablation.h: the Fig. 2 pipeline with one block swapped), written
 /// to DIR/ablation.json and DIR/ablation.md and printed as a Markdown table. Ablations that run
 /// on given plans (landing, integrator, plant) plan the task once into DIR/plan (cached like
 /// `caper run`'s); `timing` solves the SRB problem for the optimal timings and reports every

@@ -129,9 +129,7 @@ int Simulate(const SimulateArguments& a) {
   if (a.friction > 0.0) options.pipeline.plant.contact.friction_coefficient = a.friction;
   if (!a.integrator.empty()) {
     bool found = false;
-    for (const PlantIntegrator kind :
-         {PlantIntegrator::kArkodeExplicit, PlantIntegrator::kArkodeExplicitMaxStep,
-          PlantIntegrator::kCvodeBdf, PlantIntegrator::kRk4}) {
+    for (const PlantIntegrator kind : AllPlantIntegrators()) {
       if (PlantIntegratorName(kind) == a.integrator) {
         options.integrator = kind;
         found = true;

@@ -6,7 +6,7 @@
 //   custom_jump_diagram [TASK]   (a built-in task name or a YAML file; default: lateral_jump)
 //
 // The planners run inside the diagram: the first evaluation of `joint_plan` solves both
-// optimizations (about half a minute for the lateral jump on 2 cores).
+// optimizations (solve times: benchmarks/RESULTS.md, "The pipeline in closed loop").
 
 #include <cmath>
 #include <cstdio>

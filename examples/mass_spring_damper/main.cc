@@ -1,4 +1,4 @@
-// The demo until the jump pipeline exists: the mass-spring-damper under a 1 kHz / 10 kHz PD
+// The framework's smallest demo: the mass-spring-damper under a 1 kHz / 10 kHz PD
 // cascade, simulated for 2 s; writes the plant's state as CSV and the diagram as GraphViz dot.
 
 #include <filesystem>

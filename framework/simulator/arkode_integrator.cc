@@ -40,9 +40,22 @@ void ArkodeIntegrator::DoInitialize(double t0, const Eigen::VectorXd& x0) {
     w.Check(ERKStepSetUserData(memory_, &w), name(), "ERKStepSetUserData", t0);
     w.Check(ERKStepSStolerances(memory_, s.relative_tolerance, s.absolute_tolerance), name(),
             "ERKStepSStolerances", t0);
-    const int table = butcher_table_ >= 0 ? butcher_table_ : ARKODE_DORMAND_PRINCE_7_4_5;
-    w.Check(ERKStepSetTableNum(memory_, static_cast<ARKODE_ERKTableID>(table)), name(),
-            "ERKStepSetTableNum", t0);
+    if (butcher_table_ == kClassicalRk4) {
+      // c = (0, ½, ½, 1), b = (⅙, ⅓, ⅓, ⅙), A's subdiagonal (½, ½, 1); no embedding (p = 0).
+      double c[4] = {0.0, 0.5, 0.5, 1.0};
+      double a[16] = {0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0,
+                      0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+      double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+      ARKodeButcherTable rk4 = ARKodeButcherTable_Create(4, 4, 0, c, a, b, nullptr);
+      if (rk4 == nullptr) throw std::runtime_error(name() + ": ARKodeButcherTable_Create failed");
+      const int status = ERKStepSetTable(memory_, rk4);
+      ARKodeButcherTable_Free(rk4);  // ERKStep keeps its own copy
+      w.Check(status, name(), "ERKStepSetTable", t0);
+    } else {
+      const int table = butcher_table_ >= 0 ? butcher_table_ : ARKODE_DORMAND_PRINCE_7_4_5;
+      w.Check(ERKStepSetTableNum(memory_, static_cast<ARKODE_ERKTableID>(table)), name(),
+              "ERKStepSetTableNum", t0);
+    }
     w.Check(ERKStepSetMaxNumSteps(memory_, s.max_steps_per_call), name(), "ERKStepSetMaxNumSteps",
             t0);
     if (s.max_step > 0) w.Check(ERKStepSetMaxStep(memory_, s.max_step), name(), "SetMaxStep", t0);

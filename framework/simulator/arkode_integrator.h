@@ -23,9 +23,11 @@ class SundialsWorkspace;
 class ArkodeIntegrator final : public Integrator {
  public:
   enum class Method { kExplicit, kDiagonallyImplicit };
+  static constexpr int kClassicalRk4 = -2;
 
-  /// `butcher_table`: an ARKODE table ID (ARKODE_ERKTableID or ARKODE_DIRKTableID), or -1 for the
-  /// default of `method`.
+  /// `butcher_table`: an ARKODE table ID (ARKODE_ERKTableID or ARKODE_DIRKTableID), -1 for the
+  /// default of `method`, or kClassicalRk4 (explicit only): Kutta's 4-stage 4th-order method,
+  /// which ARKODE does not ship as a table.
   explicit ArkodeIntegrator(IntegratorSettings settings = {}, Method method = Method::kExplicit,
                             int butcher_table = -1);
   ~ArkodeIntegrator() override;

@@ -7,5 +7,9 @@ template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::Ve
 template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::VectorXd&,
                                             const Eigen::VectorXd&, const Eigen::VectorXd&,
                                             const std::vector<Vector6<double>>&);
+template const Eigen::VectorXd& AbaFromKinematics<double>(const Model&, Data&,
+                                                          const Eigen::VectorXd&,
+                                                          const Eigen::VectorXd&,
+                                                          const std::vector<Vector6<double>>&);
 
 }  // namespace caper::multibody

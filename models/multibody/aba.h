@@ -21,22 +21,28 @@ namespace caper::multibody {
 
 namespace internal {
 
-// The three passes; `fext` is null (no external forces) or has model.njoints entries.
+// The three passes; `fext` is null (no external forces) or has model.njoints entries. With
+// `q` null, pass 1 takes liMi, oMi and v from an earlier ForwardKinematics(model, data, q, v).
 template <typename T>
-const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>& q,
+const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>* q,
                           const VectorX<T>& v, const VectorX<T>& tau,
                           const std::vector<Vector6<T>>* fext) {
   for (int i = 1; i < model.njoints; ++i) {
-    data.liMi[i] = JointPlacement(model, i, q);
     const int p = model.parent[i];
     const Vector6<T> vj = JointMotion(model, i, v);
+    if (q != nullptr) {
+      data.liMi[i] = JointPlacement(model, i, *q);
+      if (p > 0) {
+        data.oMi[i] = data.oMi[p] * data.liMi[i];
+        data.v[i] = data.liMi[i].ActInvMotion(data.v[p]) + vj;
+      } else {
+        data.oMi[i] = data.liMi[i];
+        data.v[i] = vj;
+      }
+    }
     if (p > 0) {
-      data.oMi[i] = data.oMi[p] * data.liMi[i];
-      data.v[i] = data.liMi[i].ActInvMotion(data.v[p]) + vj;
       data.c[i] = CrossMotion(data.v[i], vj);
     } else {
-      data.oMi[i] = data.liMi[i];
-      data.v[i] = vj;
       data.c[i].setZero();
     }
     const SpatialInertiaTpl<T> inertia = model.inertia[i].template cast<T>();
@@ -98,7 +104,7 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
 template <typename T>
 const VectorX<T>& Aba(const Model& model, DataTpl<T>& data, const InputVector<T>& q,
                       const InputVector<T>& v, const InputVector<T>& tau) {
-  return internal::AbaImpl<T>(model, data, q, v, tau, nullptr);
+  return internal::AbaImpl<T>(model, data, &q, v, tau, nullptr);
 }
 
 /// ABA with external forces: fext[i] (i = 1..njoints-1; entry 0, the world, is ignored) is the
@@ -111,7 +117,17 @@ template <typename T>
 const VectorX<T>& Aba(const Model& model, DataTpl<T>& data, const InputVector<T>& q,
                       const InputVector<T>& v, const InputVector<T>& tau,
                       const std::vector<Vector6<T>>& fext) {
-  return internal::AbaImpl<T>(model, data, q, v, tau, &fext);
+  return internal::AbaImpl<T>(model, data, &q, v, tau, &fext);
+}
+
+/// ABA with external forces after ForwardKinematics(model, data, q, v) at the same q and v: pass 1
+/// reuses the placements and velocities already in `data` instead of computing them again (the
+/// plant evaluates its contacts from those kinematics first). Same result as the overload above.
+template <typename T>
+const VectorX<T>& AbaFromKinematics(const Model& model, DataTpl<T>& data, const InputVector<T>& v,
+                                    const InputVector<T>& tau,
+                                    const std::vector<Vector6<T>>& fext) {
+  return internal::AbaImpl<T>(model, data, nullptr, v, tau, &fext);
 }
 
 extern template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::VectorXd&,
@@ -119,5 +135,8 @@ extern template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Ei
 extern template const Eigen::VectorXd& Aba<double>(const Model&, Data&, const Eigen::VectorXd&,
                                                    const Eigen::VectorXd&, const Eigen::VectorXd&,
                                                    const std::vector<Vector6<double>>&);
+extern template const Eigen::VectorXd& AbaFromKinematics<double>(
+    const Model&, Data&, const Eigen::VectorXd&, const Eigen::VectorXd&,
+    const std::vector<Vector6<double>>&);
 
 }  // namespace caper::multibody

@@ -27,12 +27,10 @@ struct ContactPhase {
 };
 
 /// The weights of the SRB cost (2): ε_Ω Ωᵀ Ω + ε_f fᵀ f + ε_R e_Rᵀ e_R per knot (ε_R, ε_Ω >> ε_f).
-/// ε_Ω = 1 made Σ Ω_k² ~10³ times the force term; it falls as the flight lengthens, so every
-/// flip's phases went to their upper bounds (barrel roll 0.8/0.5/0.7 s). At 0.01 the effort term,
-/// the one the timings are meant to minimize (§II-B), weighs in and the flips' flights come out
-/// inside their bounds (barrel roll 0.56/0.40/0.46 s; the double barrel roll's flight 0.56 s, the
-/// paper's 0.55 s); the two-leg phases still sit at their 0.4 s bound and the double flips'
-/// four-leg phase at its 0.8 s upper bound.
+/// ε_Ω is 0.01, not 1: the angular-velocity term falls as the flight lengthens, and at 1 it
+/// outweighed the force term so far that every flip's phases went to their upper bounds. At 0.01
+/// the effort term, the one the timings are meant to minimize (§II-B), weighs in and the flips'
+/// flights come out inside their bounds (benchmarks/RESULTS.md, "SRB timing").
 struct SrbWeights {
   double angular_velocity = 0.01;  // ε_Ω
   double force = 1e-4;             // ε_f
@@ -64,8 +62,9 @@ struct FullBodySettings {
   /// The transcription for fast flips: the base on SO(3) × R³ and the base rows of (4) as the
   /// centroidal momentum balance (FullBodyOptions::world_frame_step and kMomentumBalance).
   bool momentum_transcription = false;
-  // The joints' viscous and Coulomb friction (the URDF's) in (4), as the plant has them: the
-  // barrel roll's closed loop landed 0.09 m off the target without it, 0.06 m with it.
+  // The joints' viscous and Coulomb friction (the URDF's) in (4), as the plant has them, so that
+  // the planned torques are those the plant needs: the barrel roll lands nearer its target
+  // (benchmarks/RESULTS.md, "The pipeline in closed loop").
   bool joint_friction = true;
 };
 

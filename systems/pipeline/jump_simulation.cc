@@ -80,6 +80,7 @@ JumpSimulation::~JumpSimulation() = default;
 const Diagram& JumpSimulation::diagram() const { return *impl_->diagram; }
 const JumpPipeline& JumpSimulation::pipeline() const { return impl_->p; }
 Context& JumpSimulation::context() { return impl_->simulator->get_mutable_context(); }
+const Simulator& JumpSimulation::simulator() const { return *impl_->simulator; }
 
 const opt::SrbPlan& JumpSimulation::srb_plan() {
   const System& planner = *impl_->p.srb_planner;
@@ -119,9 +120,16 @@ JumpSimulationResult JumpSimulation::Run(const Eigen::Isometry3d& initial_offset
   const OutputPort& mode_port = p.detector->GetOutputPort("mode");
   const double give_up = plan.duration() + options.touchdown_wait;
   const double horizon = give_up + options.settle_time;
+  // Body contact is checked once a millisecond (as the logs sample): its contact kinematics
+  // would otherwise be evaluated again at every 0.1 ms step, and a knee or trunk strike lasts
+  // longer than that.
+  double next_contact_check = 0.0;
   simulator.set_monitor([&](const Context& context) {
     const double t = context.get_time();
-    if (body_contact_port.EvalVector(plant_context)[0] > 0.5) out.body_contact = true;
+    if (t >= next_contact_check) {
+      next_contact_check = t + options.log_period - 1e-9;
+      if (body_contact_port.EvalVector(plant_context)[0] > 0.5) out.body_contact = true;
+    }
     if (out.touchdown_time_s < 0.0 && mode_port.EvalVector(detector_context)[0] > 0.5) {
       out.touchdown_time_s = t;
     }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "framework/primitives/vector_log.h"
+#include "framework/simulator/simulator.h"
 #include "optimization/full_body/joint_plan.h"
 #include "optimization/jump_task/jump_task.h"
 #include "optimization/srb_timing/srb_plan.h"
@@ -74,6 +75,8 @@ class JumpSimulation {
   const Diagram& diagram() const;
   const JumpPipeline& pipeline() const;
   Context& context();
+  /// The simulator (its integrator's statistics after Run).
+  const Simulator& simulator() const;
 
   /// The planners' plans (planned on the first call). Throws what the planners throw: a failed
   /// solve as std::runtime_error naming the block and the solver's status.

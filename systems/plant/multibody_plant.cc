@@ -334,7 +334,8 @@ void MultibodyPlant::DoCalcTimeDerivatives(const Context& context,
       w.fext[i].tail<3>() -= inertia.first_moment().cross(g_body);
     }
   }
-  derivatives.tail(nv) = multibody::Aba(model_, w.data, q, v, w.tau_full, w.fext);
+  // The contacts' forward kinematics at (q, v) are ABA's first pass: it does not redo them.
+  derivatives.tail(nv) = multibody::AbaFromKinematics(model_, w.data, v, w.tau_full, w.fext);
 }
 
 void MultibodyPlant::CalcState(const Context& context, Eigen::VectorXd* state) const {

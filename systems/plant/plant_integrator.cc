@@ -4,6 +4,8 @@
 #include "framework/simulator/cvode_integrator.h"
 #include "framework/simulator/rk4_integrator.h"
 
+#include <arkode/arkode_butcher_erk.h>
+
 namespace caper {
 
 std::unique_ptr<Integrator> MakePlantIntegrator(PlantIntegrator kind) {
@@ -17,10 +19,29 @@ std::unique_ptr<Integrator> MakePlantIntegrator(PlantIntegrator kind) {
     case PlantIntegrator::kRk4:
       settings.fixed_step = 1e-4;
       return std::make_unique<Rk4Integrator>(settings);
+    case PlantIntegrator::kArkodeRk4:
+      settings.fixed_step = 1e-4;
+      return std::make_unique<ArkodeIntegrator>(settings, ArkodeIntegrator::Method::kExplicit,
+                                                ArkodeIntegrator::kClassicalRk4);
+    case PlantIntegrator::kArkodeHeun:
+      settings.fixed_step = 1e-4;
+      return std::make_unique<ArkodeIntegrator>(settings, ArkodeIntegrator::Method::kExplicit,
+                                                ARKODE_HEUN_EULER_2_1_2);
+    case PlantIntegrator::kArkodeKnothWolke:
+      settings.fixed_step = 1e-4;
+      return std::make_unique<ArkodeIntegrator>(settings, ArkodeIntegrator::Method::kExplicit,
+                                                ARKODE_KNOTH_WOLKE_3_3);
     case PlantIntegrator::kArkodeExplicit:
       break;
   }
   return std::make_unique<ArkodeIntegrator>(settings);
+}
+
+std::vector<PlantIntegrator> AllPlantIntegrators() {
+  return {PlantIntegrator::kArkodeExplicit,  PlantIntegrator::kArkodeExplicitMaxStep,
+          PlantIntegrator::kCvodeBdf,        PlantIntegrator::kRk4,
+          PlantIntegrator::kArkodeRk4,       PlantIntegrator::kArkodeHeun,
+          PlantIntegrator::kArkodeKnothWolke};
 }
 
 std::string PlantIntegratorName(PlantIntegrator kind) {
@@ -31,6 +52,12 @@ std::string PlantIntegratorName(PlantIntegrator kind) {
       return "cvode_bdf";
     case PlantIntegrator::kRk4:
       return "rk4";
+    case PlantIntegrator::kArkodeRk4:
+      return "arkode_rk4";
+    case PlantIntegrator::kArkodeHeun:
+      return "arkode_heun";
+    case PlantIntegrator::kArkodeKnothWolke:
+      return "arkode_knoth_wolke";
     case PlantIntegrator::kArkodeExplicit:
       break;
   }

@@ -127,7 +127,8 @@ TEST(AblationTest, LandingIntegratorAndPlantOnTheHop) {
   {
     SCOPED_TRACE("integrator: every method on the same plans");
     const std::vector<IntegratorRow> rows = IntegratorAblation(hop, srb, plan, options);
-    ASSERT_EQ(rows.size(), 4u);
+    ASSERT_EQ(rows.size(), AllPlantIntegrators().size());
+    EXPECT_EQ(rows[0].integrator, PlantIntegratorName(kDefaultPlantIntegrator));
     for (const IntegratorRow& r : rows) {
       EXPECT_EQ(r.outcome.success, rows[0].outcome.success) << r.integrator;
       EXPECT_NEAR(r.outcome.final_position_error_m, rows[0].outcome.final_position_error_m, 0.02)

@@ -48,6 +48,23 @@ TEST(Dynamics, RneaInvertsAba) {
   }
 }
 
+TEST(Dynamics, AbaFromKinematicsIsAbaBitForBit) {
+  std::mt19937 rng(7);
+  for (const Model& model : testing::TestModels()) {
+    Data data(model), from_kinematics(model);
+    for (int trial = 0; trial < 5; ++trial) {
+      const VectorXd q = RandomConfiguration(model, rng);
+      const VectorXd v = VectorXd::Random(model.nv) * 2;
+      const VectorXd tau = VectorXd::Random(model.nv) * 10;
+      std::vector<Vector6<double>> fext(model.njoints);
+      for (auto& f : fext) f = Vector6<double>::Random() * 5;
+      const VectorXd expected = Aba(model, data, q, v, tau, fext);
+      ForwardKinematics(model, from_kinematics, q, v);
+      EXPECT_EQ(AbaFromKinematics(model, from_kinematics, v, tau, fext), expected);
+    }
+  }
+}
+
 TEST(Dynamics, CrbaIsTheJacobianOfRneaInAcceleration) {
   // RNEA is affine in a: column k of M is RNEA(q, v, e_k) - RNEA(q, v, 0).
   std::mt19937 rng(3);
