@@ -26,6 +26,8 @@ set(CAPER_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/caper)
 # Installed programs find the libraries relative to themselves: the tree can be moved.
 file(RELATIVE_PATH caper_lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set(CMAKE_INSTALL_RPATH "$ORIGIN/${caper_lib_from_bin};$ORIGIN/${caper_lib_from_bin}/caper")
+# A shared library must link everything it uses (no symbol left for the program to supply).
+string(APPEND CMAKE_SHARED_LINKER_FLAGS " -Wl,--no-undefined")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # Code in a shared library calls its own exported functions directly and may inline them, as in
   # a static one (GCC otherwise assumes they can be interposed at load time).
@@ -82,7 +84,7 @@ add_subdirectory(apps)
 add_library(caper_package INTERFACE)
 target_link_libraries(caper_package INTERFACE caper_framework caper_models caper_optimization
                                               caper_systems caper_report caper_run_folder
-                                              caper_ablation)
+                                              caper_ablation caper_robust)
 set_target_properties(caper_package PROPERTIES EXPORT_NAME caper)
 add_library(caper::caper ALIAS caper_package)
 install(TARGETS caper_package EXPORT caperTargets)

@@ -4,14 +4,16 @@
 // (simulated / wall seconds), the plant derivative evaluations per simulated second and the
 // landing (COM error), so that a faster integrator is also seen to land the same.
 //
-//   bench_closed_loop [TASK] [--repeat N]     (TASK: a built-in name or a YAML file;
-//                                              default lateral_jump, N = 3)
+//   bench_closed_loop [TASK] [--repeat N] [--integrator NAME]
+//     TASK: a built-in name or a YAML file (default lateral_jump); N runs of each (default 3);
+//     NAME: one integrator only (PlantIntegratorName), default every one
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,9 +25,12 @@ int main(int argc, char** argv) {
   using namespace caper;
   std::string task_name = "lateral_jump";
   int repeat = 3;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--integrator") == 0 && i + 1 < argc) {
+      only = argv[++i];
     } else {
       task_name = argv[i];
     }
@@ -38,7 +43,12 @@ int main(int argc, char** argv) {
       JumpSimulation plan(task, options);
       plan.joint_plan();  // plans once; every run below answers from the cache
     }
-    const std::vector<PlantIntegrator> kinds = AllPlantIntegrators();
+    std::vector<PlantIntegrator> kinds;
+    for (const PlantIntegrator kind : AllPlantIntegrators()) {
+      if (only.empty() || PlantIntegratorName(kind) == only) kinds.push_back(kind);
+    }
+    if (kinds.empty())
+      throw std::invalid_argument("--integrator: unknown integrator '" + only + "'");
     std::vector<std::vector<double>> wall(kinds.size());
     std::vector<double> simulated(kinds.size()), evaluations(kinds.size()), steps(kinds.size()),
         error(kinds.size());

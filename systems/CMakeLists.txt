@@ -1,2 +1,3 @@
-caper_add_library(caper_systems DIRS planners controllers plant pipeline DEPS caper_framework caper_optimization
+caper_add_library(caper_systems DIRS planners controllers plant sensing pipeline
+                  DEPS caper_framework caper_optimization
                   caper_models)

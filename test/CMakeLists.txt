@@ -36,8 +36,8 @@ target_link_libraries(report_tests PRIVATE nlohmann_json::nlohmann_json ZLIB::ZL
 
 # The caper CLI's run, optimize and simulate commands end to end (one small jump), and the
 # ablations.
-caper_add_tests(apps_tests DIRS apps/caper apps/run_folder apps/ablation
-                DEPS caper_run_folder caper_ablation caper_optimization caper_models)
+caper_add_tests(apps_tests DIRS apps/caper apps/run_folder apps/ablation apps/robust
+                DEPS caper_run_folder caper_ablation caper_robust caper_optimization caper_models)
 foreach(target apps_tests apps_tests_slow)
   add_dependencies(${target} caper)
   target_compile_definitions(${target} PRIVATE CAPER_CLI="$<TARGET_FILE:caper>")

@@ -10,6 +10,7 @@
 #include "apps/caper/model_command.h"
 #include "apps/caper/plan_command.h"
 #include "apps/caper/report_command.h"
+#include "apps/caper/robust_command.h"
 #include "apps/caper/run_command.h"
 #include "apps/caper/tasks_command.h"
 
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   caper::cli::AddSimulateCommand(app);
   caper::cli::AddReportCommand(app);
   caper::cli::AddAblateCommand(app);
+  caper::cli::AddRobustCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -12,6 +12,7 @@ inline nlohmann::ordered_json JumpOutcomeToJson(const JumpOutcome& o) {
   nlohmann::ordered_json j;
   j["success"] = o.success;
   j["failure"] = o.failure;
+  j["failure_reason"] = o.failure_reason;
   j["touchdown_time_s"] = o.touchdown_time_s;
   j["final_position_error_m"] = o.final_position_error_m;
   j["final_yaw_error_deg"] = o.final_yaw_error_deg;

@@ -21,6 +21,29 @@ double TiltDeg(const Eigen::Matrix3d& rotation) { return math::Tilt(rotation) * 
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
+// The verdict: the first of the success criteria the landing fails, if any.
+JumpOutcome Judge(JumpOutcome out, const JumpSimulationOptions& options) {
+  if (out.touchdown_time_s < 0.0) {
+    out.failure =
+        "no touchdown within " + std::to_string(options.touchdown_wait) + " s of the plan's end";
+    out.failure_reason = "no_touchdown";
+  } else if (out.body_contact) {
+    out.failure = "body contact: a knee or the trunk touched the terrain";
+    out.failure_reason = "body_contact";
+  } else if (out.final_tilt_deg > options.max_tilt_deg) {
+    out.failure = "trunk tilt " + std::to_string(out.final_tilt_deg) + " deg after landing";
+    out.failure_reason = "tilt";
+  } else if (out.final_position_error_m > options.max_position_error_m) {
+    out.failure = "COM " + std::to_string(out.final_position_error_m) + " m from the target";
+    out.failure_reason = "position_error";
+  } else if (out.final_yaw_error_deg > options.max_yaw_error_deg) {
+    out.failure = "heading " + std::to_string(out.final_yaw_error_deg) + " deg off the target";
+    out.failure_reason = "heading_error";
+  }
+  out.success = out.failure.empty();
+  return out;
+}
+
 }  // namespace
 
 struct JumpSimulation::Impl {
@@ -62,14 +85,16 @@ JumpSimulation::JumpSimulation(const opt::JumpTask& task, const JumpSimulationOp
     return sink;
   };
   const JumpPipeline& p = m.p;
-  m.log_state = add_log("log_state", p.plant->GetOutputPort("state"));
-  m.log_q_des = add_log("log_q_des", p.interpolator->GetOutputPort("q_des"));
-  m.log_v_des = add_log("log_v_des", p.interpolator->GetOutputPort("v_des"));
-  m.log_tau_des = add_log("log_tau_des", p.interpolator->GetOutputPort("tau_des"));
-  m.log_tau = add_log("log_tau", p.controller_switch->GetOutputPort("y"));
-  m.log_forces = add_log("log_contact_forces", p.plant->GetOutputPort("contact_forces"));
-  m.log_mode = add_log("log_mode", p.detector->GetOutputPort("mode"));
-  m.log_contact = add_log("log_contact", p.detector->GetOutputPort("contact"));
+  if (options.log) {
+    m.log_state = add_log("log_state", p.plant->GetOutputPort("state"));
+    m.log_q_des = add_log("log_q_des", p.interpolator->GetOutputPort("q_des"));
+    m.log_v_des = add_log("log_v_des", p.interpolator->GetOutputPort("v_des"));
+    m.log_tau_des = add_log("log_tau_des", p.interpolator->GetOutputPort("tau_des"));
+    m.log_tau = add_log("log_tau", p.controller_switch->GetOutputPort("y"));
+    m.log_forces = add_log("log_contact_forces", p.plant->GetOutputPort("contact_forces"));
+    m.log_mode = add_log("log_mode", p.detector->GetOutputPort("mode"));
+    m.log_contact = add_log("log_contact", p.detector->GetOutputPort("contact"));
+  }
   m.diagram = builder.Build();
   m.simulator = std::make_unique<Simulator>(*m.diagram);
   m.simulator->set_integrator(MakePlantIntegrator(options.integrator));
@@ -161,6 +186,10 @@ JumpSimulationResult JumpSimulation::Run(const Eigen::Isometry3d& initial_offset
   out.final_tilt_deg = TiltDeg(rotation);
 
   JumpSimulationResult result;
+  if (!options.log) {
+    result.outcome = Judge(out, options);
+    return result;
+  }
   result.logs.state = m.Log(m.log_state);
   result.logs.q_des = m.Log(m.log_q_des);
   result.logs.v_des = m.Log(m.log_v_des);
@@ -187,20 +216,7 @@ JumpSimulationResult JumpSimulation::Run(const Eigen::Isometry3d& initial_offset
     out.max_torque_nm = result.logs.tau.values().cwiseAbs().maxCoeff();
   }
 
-  if (out.touchdown_time_s < 0.0) {
-    out.failure =
-        "no touchdown within " + std::to_string(options.touchdown_wait) + " s of the plan's end";
-  } else if (out.body_contact) {
-    out.failure = "body contact: a knee or the trunk touched the terrain";
-  } else if (out.final_tilt_deg > options.max_tilt_deg) {
-    out.failure = "trunk tilt " + std::to_string(out.final_tilt_deg) + " deg after landing";
-  } else if (out.final_position_error_m > options.max_position_error_m) {
-    out.failure = "COM " + std::to_string(out.final_position_error_m) + " m from the target";
-  } else if (out.final_yaw_error_deg > options.max_yaw_error_deg) {
-    out.failure = "heading " + std::to_string(out.final_yaw_error_deg) + " deg off the target";
-  }
-  out.success = out.failure.empty();
-  result.outcome = out;
+  result.outcome = Judge(out, options);
   return result;
 }
 

@@ -20,6 +20,9 @@ struct JumpSimulationOptions {
   double settle_time = 1.0;     ///< s after touchdown at which the landing is judged
   double touchdown_wait = 1.5;  ///< s after the plan's end without touchdown: a failure
   double log_period = 1e-3;     ///< s
+  /// Keep the 1 kHz logs (JumpSimulationResult::logs; the outcome's torque peaks come from
+  /// them). A Monte Carlo trial that needs only the outcome runs without.
+  bool log = true;
   /// The success criteria of a jump: 1 s after touchdown, the trunk tilt, the COM's distance
   /// from the target and the heading error within these, and no body contact.
   double max_tilt_deg = 10.0;
@@ -40,7 +43,10 @@ struct JumpLogs {
 /// The closed-loop outcome, as `caper run` reports it.
 struct JumpOutcome {
   bool success = false;
-  std::string failure;                  ///< "" on success, else the first criterion that failed
+  std::string failure;  ///< "" on success, else the first criterion that failed
+  /// The failed criterion's short name: "no_touchdown", "body_contact", "tilt",
+  /// "position_error", "heading_error" ("" on success).
+  std::string failure_reason;
   double touchdown_time_s = -1.0;       ///< when the detector switched to landing (-1: never)
   double final_position_error_m = 0.0;  ///< |COM − target| at touchdown + settle_time
   double final_yaw_error_deg = 0.0;

@@ -50,6 +50,23 @@ void MultibodyPlantConfig::Validate() const {
     }
   }
   if (speed_dependent_limits) actuator.TorqueRangeAt(0.0);  // throws on invalid numbers
+  if (torque_scale.size() > 0 && !(torque_scale.allFinite() && (torque_scale.array() > 0).all())) {
+    throw std::invalid_argument("MultibodyPlantConfig: torque_scale must be positive and finite");
+  }
+  const LandingWorld& w = landing_world;
+  if (w.enabled) {
+    if (!std::isfinite(w.after_s) || !std::isfinite(w.height_offset_m) ||
+        !std::isfinite(w.friction_coefficient) || !(w.check_period_s > 0)) {
+      throw std::invalid_argument(
+          "MultibodyPlantConfig: landing_world needs finite after_s, height_offset_m and "
+          "friction_coefficient and a positive check_period_s");
+    }
+    if (w.friction_coefficient >= 0) {
+      contact::ContactParameters landing = contact;
+      landing.friction_coefficient = w.friction_coefficient;
+      landing.Validate();
+    }
+  }
 }
 
 MultibodyPlant::MultibodyPlant(multibody::Model model, contact::Terrain terrain,
@@ -68,6 +85,12 @@ MultibodyPlant::MultibodyPlant(multibody::Model model, contact::Terrain terrain,
   }
   first_actuated_v_ = free_joint_ > 0 ? 6 : 0;
   num_actuators_ = model_.nv - first_actuated_v_;
+  if (default_config_.torque_scale.size() != 0 &&
+      default_config_.torque_scale.size() != num_actuators_) {
+    throw std::invalid_argument("MultibodyPlant: torque_scale has " +
+                                std::to_string(default_config_.torque_scale.size()) +
+                                " entries for " + std::to_string(num_actuators_) + " joints");
+  }
   FindContactPoints(default_config_.contact_points);
 
   workspace_ = DeclareScratch(Workspace{
@@ -80,10 +103,11 @@ MultibodyPlant::MultibodyPlant(multibody::Model model, contact::Terrain terrain,
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(model_.nq + model_.nv);
   if (free_joint_ > 0) x0[model_.idx_q[free_joint_] + 6] = 1.0;  // w = 1
   DeclareContinuousState(x0);
+  DeclareDiscreteState(1);  // the landing world's flag
   DeclareAbstractParameter(default_config_);
 
   const Prerequisites from_state{DependencyTicket::ContinuousState(),
-                                 DependencyTicket::Parameters()};
+                                 DependencyTicket::DiscreteState(), DependencyTicket::Parameters()};
   DeclareVectorOutputPort("state", model_.nq + model_.nv, &MultibodyPlant::CalcState,
                           {DependencyTicket::ContinuousState()});
   DeclareVectorOutputPort("contact_forces", 3 * num_feet_, &MultibodyPlant::CalcContactForces,
@@ -93,9 +117,35 @@ MultibodyPlant::MultibodyPlant(multibody::Model model, contact::Terrain terrain,
       DeclareAbstractOutputPort("contact_results", MakeResults(),
                                 &MultibodyPlant::CalcContactResultsOutput, from_state)
           .get_index();
-  DeclareTimeDerivativesPrerequisites({DependencyTicket::ContinuousState(),
-                                       DependencyTicket::Input(kTauPort),
-                                       DependencyTicket::Parameters()});
+  DeclareVectorOutputPort(
+      "landing_world", 1,
+      [](const Context& c, Eigen::VectorXd* y) { *y = c.as_leaf().get_discrete_state(0); },
+      {DependencyTicket::DiscreteState()});
+  DeclareTimeDerivativesPrerequisites(
+      {DependencyTicket::ContinuousState(), DependencyTicket::DiscreteState(),
+       DependencyTicket::Input(kTauPort), DependencyTicket::Parameters()});
+  // The check runs only in a plant built to switch worlds: every discrete update restarts a
+  // multistep integrator, and a plant without a landing world needs none.
+  if (default_config_.landing_world.enabled) {
+    DeclarePeriodicDiscreteUpdateEvent(default_config_.landing_world.check_period_s, 0.0,
+                                       &MultibodyPlant::CheckLandingWorld);
+  }
+}
+
+bool MultibodyPlant::LandingWorldActive(const Context& context) const {
+  return context.as_leaf().get_discrete_state(0)[0] > 0.5;
+}
+
+void MultibodyPlant::CheckLandingWorld(const Context& context, DiscreteValues* next) const {
+  if (LandingWorldActive(context)) return;
+  const LandingWorld& world = GetConfig(context).landing_world;
+  if (!world.enabled || context.get_time() < world.after_s) return;
+  const PlantContactResults& results =
+      EvalOutputFast(context.as_leaf(), contact_results_port_).get_value<PlantContactResults>();
+  for (const double distance : results.signed_distance) {
+    if (distance <= 0.0) return;  // something still touches: not in the air
+  }
+  (*next)[0][0] = 1.0;
 }
 
 void MultibodyPlant::FindContactPoints(const ContactPointSelection& selection) {
@@ -216,14 +266,22 @@ void MultibodyPlant::LoadState(const Eigen::Ref<const Eigen::VectorXd>& x, Works
   }
 }
 
-void MultibodyPlant::CalcContactResults(const MultibodyPlantConfig& config, Workspace* w,
-                                        PlantContactResults* results) const {
+void MultibodyPlant::CalcContactResults(const MultibodyPlantConfig& config, bool landing_world,
+                                        Workspace* w, PlantContactResults* results) const {
   multibody::ForwardKinematics(model_, w->data, w->q, w->v);
+  // On the landing world the terrain is offset (queried at the point moved the other way) and
+  // may have another friction coefficient.
+  const LandingWorld& world = config.landing_world;
+  const Eigen::Vector3d terrain_offset(0.0, 0.0, landing_world ? world.height_offset_m : 0.0);
+  contact::ContactParameters parameters = config.contact;
+  if (landing_world && world.friction_coefficient >= 0) {
+    parameters.friction_coefficient = world.friction_coefficient;
+  }
   results->body_contact = false;
   for (std::size_t k = 0; k < contact_points_.size(); ++k) {
     const PlantContactPoint& cp = contact_points_[k];
     const multibody::SE3& pose = w->data.oMi[cp.body];
-    const Eigen::Vector3d center = pose.ActPoint(cp.position);
+    const Eigen::Vector3d center = pose.ActPoint(cp.position) - terrain_offset;
     const contact::TerrainDistance d = cp.radius > 0
                                            ? terrain_.SignedDistanceToSphere(center, cp.radius)
                                            : terrain_.SignedDistance(center);
@@ -236,7 +294,7 @@ void MultibodyPlant::CalcContactResults(const MultibodyPlantConfig& config, Work
     results->signed_distance[k] = d.distance;
     results->normal[k] = d.normal;
     results->force[k] =
-        contact::ComputeContactForce(config.contact, d.distance, d.normal, results->velocity[k]);
+        contact::ComputeContactForce(parameters, d.distance, d.normal, results->velocity[k]);
     if (cp.foot < 0 && d.distance < 0.0) results->body_contact = true;
   }
 }
@@ -260,6 +318,7 @@ void MultibodyPlant::CalcJointTorques(const MultibodyPlantConfig& config,
       const a1::TorqueRange range = config.actuator.TorqueRangeAt(qd);
       t = std::max(std::min(t, range.upper), range.lower);
     }
+    if (config.torque_scale.size() != 0) t *= config.torque_scale[j];
     if (config.joint_damping) t -= model_.damping[iv] * qd;
     if (config.joint_friction) t -= model_.friction[iv] * qd / std::sqrt(qd * qd + eps * eps);
     if (config.joint_limits) {
@@ -306,7 +365,7 @@ void MultibodyPlant::DoCalcTimeDerivatives(const Context& context,
   }
 
   // Contact forces as body-frame spatial forces about each body's origin.
-  CalcContactResults(config, &w, &w.results);
+  CalcContactResults(config, LandingWorldActive(context), &w, &w.results);
   for (auto& f : w.fext) f.setZero();
   for (std::size_t k = 0; k < contact_points_.size(); ++k) {
     const Eigen::Vector3d& force = w.results.force[k];
@@ -351,7 +410,8 @@ void MultibodyPlant::CalcContactResultsOutput(const Context& context,
   const LeafContext& c = context.as_leaf();
   Workspace& w = GetScratch<Workspace>(context, workspace_);
   LoadState(c.get_continuous_state(), &w);
-  CalcContactResults(c.get_abstract_parameter<MultibodyPlantConfig>(0), &w, results);
+  CalcContactResults(c.get_abstract_parameter<MultibodyPlantConfig>(0), LandingWorldActive(context),
+                     &w, results);
 }
 
 void MultibodyPlant::CalcContactForces(const Context& context, Eigen::VectorXd* forces) const {

@@ -29,8 +29,22 @@ struct ContactPointSelection {
   bool trunk_corners = true;
 };
 
-/// The plant's settings. All but `contact_points` live in the context as abstract parameter 0
-/// and may be changed there between runs. Units SI.
+/// A world that changes while the robot is in the air: once the time is at least `after_s` and
+/// no contact point touches the terrain (checked every `check_period_s`), the terrain is
+/// `height_offset_m` higher (negative: lower) and its friction coefficient `friction_coefficient`
+/// (negative: unchanged). It models a landing surface that is not the one planned for (higher or
+/// lower, more or less slippery) without a second terrain: in the air nothing touches the ground,
+/// so the switch is not felt until touchdown. Off unless `enabled`.
+struct LandingWorld {
+  bool enabled = false;
+  double after_s = 0.0;
+  double height_offset_m = 0.0;
+  double friction_coefficient = -1.0;
+  double check_period_s = 1e-3;
+};
+
+/// The plant's settings. All but `contact_points` and `landing_world.enabled` live in the
+/// context as abstract parameter 0 and may be changed there between runs. Units SI.
 struct MultibodyPlantConfig {
   /// Hunt-Crossley stiffness k (N/m^1.5) and dissipation d (s/m), Coulomb μ (-), friction
   /// regularization v_ε (m/s): see models/contact/contact_parameters.h.
@@ -45,6 +59,10 @@ struct MultibodyPlantConfig {
   double joint_friction_regularization = 0.01;
   /// Saturate tau at the URDF's effort limits (|τ_j| <= effort_j, N·m or N).
   bool effort_limits = true;
+  /// Motor strength: joint j delivers torque_scale[j] times the (saturated) command, e.g. 0.9 for
+  /// a motor 10 % weaker than its model. Empty: 1 for every joint; else one positive entry per
+  /// actuated joint.
+  Eigen::VectorXd torque_scale;
   /// Also limit tau to the speed-dependent range `actuator.TorqueRangeAt(q̇_j)` of the motor's
   /// voltage model (same model on every joint), off by default. Where that range is empty (a joint
   /// driven beyond its no-load speed) the torque is the strongest braking torque the gearbox cap
@@ -62,6 +80,7 @@ struct MultibodyPlantConfig {
   /// Gain λ (1/s) of the quaternion-norm stabilization term λ(1 − |quat|²)·quat in the free
   /// joint's quaternion rate (see MultibodyPlant).
   double quaternion_stabilization = 10.0;
+  LandingWorld landing_world;
 
   /// Throws std::invalid_argument naming the field when a value is invalid (contact parameters
   /// as ContactParameters::Validate; ε > 0; λ >= 0; the actuator's numbers positive when
@@ -104,7 +123,8 @@ struct PlantContactResults {
 /// - output `body_contact` (vector, 1): 1 when a contact point that is not a foot (knee, trunk
 ///   corner) penetrates the terrain, i.e. the robot crashed; else 0;
 /// - output `contact_results` (abstract PlantContactResults): every contact point's geometry and
-///   force.
+///   force;
+/// - output `landing_world` (vector, 1): 1 once the config's LandingWorld has switched in, else 0.
 /// The three contact outputs come from one cached computation; all outputs depend on the
 /// continuous state (and the parameters) only, so there is no direct feedthrough from `tau`.
 ///
@@ -119,8 +139,11 @@ struct PlantContactResults {
 ///   normal n of the sphere; the force f = ComputeContactForce(φ, n, velocity of c − r·n)
 ///   (Hunt-Crossley normal force k δ^1.5 (1 + d δ̇), δ = −φ, and regularized Coulomb friction)
 ///   acts at c − r·n and is added to f_ext of body b (body frame, moment about b's origin).
-/// - τ_joint = sat(τ) − b_j q̇_j − f_j q̇_j / sqrt(q̇_j² + ε²) with b_j, f_j the URDF's damping and
-///   friction (each switchable) and sat the effort and optional speed-dependent limits.
+/// - τ_joint = s_j sat(τ) − b_j q̇_j − f_j q̇_j / sqrt(q̇_j² + ε²) with b_j, f_j the URDF's damping
+///   and friction (each switchable), sat the effort and optional speed-dependent limits and s_j
+///   the motor strength (config.torque_scale).
+/// - Landing world (config.landing_world): a discrete state flag, set by a periodic check, that
+///   offsets the terrain and changes its friction for every later evaluation.
 ///
 /// Time derivatives depend on the continuous state, the `tau` input and the parameters only, so a
 /// simulator restarts its integrator only when the torque (or a parameter) changes.
@@ -175,9 +198,12 @@ class MultibodyPlant final : public LeafSystem {
   void CalcContactResultsOutput(const Context& context, PlantContactResults* results) const;
   void CalcContactForces(const Context& context, Eigen::VectorXd* forces) const;
   void CalcBodyContact(const Context& context, Eigen::VectorXd* flag) const;
-  // The contact state at the workspace's (q, v) into `results`, with the workspace's kinematics.
-  void CalcContactResults(const MultibodyPlantConfig& config, Workspace* w,
+  // The contact state at the workspace's (q, v) into `results`, with the workspace's kinematics,
+  // on the landing world when `landing_world`.
+  void CalcContactResults(const MultibodyPlantConfig& config, bool landing_world, Workspace* w,
                           PlantContactResults* results) const;
+  bool LandingWorldActive(const Context& context) const;
+  void CheckLandingWorld(const Context& context, DiscreteValues* next) const;
   // w->q = q with the free joint's quaternion normalized; w->v = v.
   void LoadState(const Eigen::Ref<const Eigen::VectorXd>& x, Workspace* w) const;
   void FindContactPoints(const ContactPointSelection& selection);

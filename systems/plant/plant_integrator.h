@@ -38,7 +38,7 @@ enum class PlantIntegrator {
 /// in the section named above). RK4 is not error-controlled: its fixed 0.1 ms step is also what
 /// keeps a touchdown from being stepped over, whatever the controllers' rates. Pick
 /// kArkodeExplicit for an error-controlled run.
-constexpr PlantIntegrator kDefaultPlantIntegrator = PlantIntegrator::kRk4;
+constexpr PlantIntegrator kDefaultPlantIntegrator = PlantIntegrator::kArkodeHeun;
 
 /// Every kind, in declaration order.
 std::vector<PlantIntegrator> AllPlantIntegrators();
