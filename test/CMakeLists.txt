@@ -20,7 +20,7 @@ foreach(target optimization_tests optimization_tests_slow)
   target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
 endforeach()
 caper_add_tests(systems_tests DIRS systems/controllers systems/planners systems/plant
-                systems/pipeline
+                systems/sensing systems/pipeline
                 DEPS caper_systems)
 
 # The report: synthetic run directories written by the tests; the browser test runs headless

@@ -3,9 +3,55 @@
 #include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
 
+#include <sundials/sundials_config.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include "framework/simulator/sundials_support.h"
 
 namespace caper {
+namespace {
+
+// Whether ERKStep of this SUNDIALS mistakes a table for first-same-as-last (see the header).
+bool MistakenForFsal(ARKodeButcherTable table) {
+#if SUNDIALS_VERSION_MAJOR > 6 || (SUNDIALS_VERSION_MAJOR == 6 && SUNDIALS_VERSION_MINOR >= 6)
+  (void)table;
+  return false;
+#else
+  const int s = table->stages;
+  if (std::abs(table->c[s - 1] - 1.0) > 1e-12) return false;
+  for (int j = 0; j < s; ++j) {
+    if (std::abs(table->A[s - 1][j] - table->b[j]) > 1e-12) return true;
+  }
+  return false;
+#endif
+}
+
+// A table ARKODE does not ship, built from its coefficients (A row-major).
+ARKodeButcherTable CustomTable(int id) {
+  if (id == ArkodeIntegrator::kClassicalRk4) {
+    // Kutta's RK4, c = (0, ½, ½, 1), b = (⅙, ⅓, ⅓, ⅙), plus a fifth stage at the new solution
+    // (A's last row = b, b_5 = 0): the same method, first-same-as-last, so the fifth stage is
+    // the next step's first and a step costs four evaluations.
+    double c[5] = {0.0, 0.5, 0.5, 1.0, 1.0};
+    double a[25] = {0.0,       0.0,       0.0,       0.0,       0.0,  //
+                    0.5,       0.0,       0.0,       0.0,       0.0,  //
+                    0.0,       0.5,       0.0,       0.0,       0.0,  //
+                    0.0,       0.0,       1.0,       0.0,       0.0,  //
+                    1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0, 0.0};
+    double b[5] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0, 0.0};
+    return ARKodeButcherTable_Create(5, 4, 0, c, a, b, nullptr);
+  }
+  // Ralston: c = (0, ⅔), a21 = ⅔, b = (¼, ¾).
+  double c[2] = {0.0, 2.0 / 3.0};
+  double a[4] = {0.0, 0.0, 2.0 / 3.0, 0.0};
+  double b[2] = {0.25, 0.75};
+  return ARKodeButcherTable_Create(2, 2, 0, c, a, b, nullptr);
+}
+
+}  // namespace
 
 ArkodeIntegrator::ArkodeIntegrator(IntegratorSettings settings, Method method, int butcher_table)
     : Integrator(settings), method_(method), butcher_table_(butcher_table) {}
@@ -40,22 +86,25 @@ void ArkodeIntegrator::DoInitialize(double t0, const Eigen::VectorXd& x0) {
     w.Check(ERKStepSetUserData(memory_, &w), name(), "ERKStepSetUserData", t0);
     w.Check(ERKStepSStolerances(memory_, s.relative_tolerance, s.absolute_tolerance), name(),
             "ERKStepSStolerances", t0);
-    if (butcher_table_ == kClassicalRk4) {
-      // c = (0, ½, ½, 1), b = (⅙, ⅓, ⅓, ⅙), A's subdiagonal (½, ½, 1); no embedding (p = 0).
-      double c[4] = {0.0, 0.5, 0.5, 1.0};
-      double a[16] = {0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0,
-                      0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
-      double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
-      ARKodeButcherTable rk4 = ARKodeButcherTable_Create(4, 4, 0, c, a, b, nullptr);
-      if (rk4 == nullptr) throw std::runtime_error(name() + ": ARKodeButcherTable_Create failed");
-      const int status = ERKStepSetTable(memory_, rk4);
-      ARKodeButcherTable_Free(rk4);  // ERKStep keeps its own copy
-      w.Check(status, name(), "ERKStepSetTable", t0);
-    } else {
-      const int table = butcher_table_ >= 0 ? butcher_table_ : ARKODE_DORMAND_PRINCE_7_4_5;
-      w.Check(ERKStepSetTableNum(memory_, static_cast<ARKODE_ERKTableID>(table)), name(),
-              "ERKStepSetTableNum", t0);
+    ARKodeButcherTable table =
+        butcher_table_ < -1
+            ? CustomTable(butcher_table_)
+            : ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(
+                  butcher_table_ >= 0 ? butcher_table_ : ARKODE_DORMAND_PRINCE_7_4_5));
+    if (table == nullptr) {
+      throw std::invalid_argument(name() + ": no explicit Butcher table " +
+                                  std::to_string(butcher_table_));
     }
+    if (MistakenForFsal(table)) {
+      ARKodeButcherTable_Free(table);
+      throw std::invalid_argument(
+          name() + ": explicit table " + std::to_string(butcher_table_) +
+          " has c_s = 1 without being first-same-as-last, which SUNDIALS " SUNDIALS_VERSION
+          " integrates wrongly (LLNL/sundials issue 311); pick another table");
+    }
+    const int status = ERKStepSetTable(memory_, table);
+    ARKodeButcherTable_Free(table);  // ERKStep keeps its own copy
+    w.Check(status, name(), "ERKStepSetTable", t0);
     w.Check(ERKStepSetMaxNumSteps(memory_, s.max_steps_per_call), name(), "ERKStepSetMaxNumSteps",
             t0);
     if (s.max_step > 0) w.Check(ERKStepSetMaxStep(memory_, s.max_step), name(), "SetMaxStep", t0);
@@ -85,6 +134,7 @@ void ArkodeIntegrator::DoInitialize(double t0, const Eigen::VectorXd& x0) {
 
 void ArkodeIntegrator::DoReinitialize(double t, const Eigen::VectorXd& x) {
   internal::SundialsWorkspace& w = *workspace_;
+
   w.SetState(x);
   if (method_ == Method::kExplicit) {
     w.Check(ERKStepReset(memory_, t, w.y), name(), "ERKStepReset", t);

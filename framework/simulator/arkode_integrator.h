@@ -20,14 +20,25 @@ class SundialsWorkspace;
 /// A one-step method carries nothing across steps but the step size and the derivative at the
 /// step's start; Reinitialize (ERKStepReset/ARKStepReset) discards only that, so an input that
 /// changes at every 10 kHz tick costs about one extra derivative evaluation per tick.
+/// (SUNDIALS 6.4 evaluates f at the end of every step and keeps it for the next, so the restart
+/// is what makes the next step see the new input: it cannot be skipped.)
 class ArkodeIntegrator final : public Integrator {
  public:
   enum class Method { kExplicit, kDiagonallyImplicit };
   static constexpr int kClassicalRk4 = -2;
+  static constexpr int kRalston = -3;
 
   /// `butcher_table`: an ARKODE table ID (ARKODE_ERKTableID or ARKODE_DIRKTableID), -1 for the
-  /// default of `method`, or kClassicalRk4 (explicit only): Kutta's 4-stage 4th-order method,
-  /// which ARKODE does not ship as a table.
+  /// default of `method`, or one of the explicit tables ARKODE does not ship: kClassicalRk4
+  /// (Kutta's 4th-order method), kRalston (the 2-stage 2nd-order method of least error bound).
+  ///
+  /// SUNDIALS before 6.6 takes an explicit method whose last node is c_s = 1 for
+  /// first-same-as-last and reuses its last stage as the next step's first, which is wrong unless
+  /// the table's last row of A is b (LLNL/sundials issue 311): Heun-Euler, the ARK* explicit
+  /// tables, and the classical RK4 written as 4 stages would all silently lose an order between
+  /// resets. So kClassicalRk4 is written with a fifth stage at y_{n+1} that makes it truly
+  /// first-same-as-last, and a table ID with the flaw throws std::invalid_argument on such a
+  /// SUNDIALS (from the first Initialize).
   explicit ArkodeIntegrator(IntegratorSettings settings = {}, Method method = Method::kExplicit,
                             int butcher_table = -1);
   ~ArkodeIntegrator() override;
@@ -42,6 +53,7 @@ class ArkodeIntegrator final : public Integrator {
 
   Method method_;
   int butcher_table_;
+
   std::unique_ptr<internal::SundialsWorkspace> workspace_;
   void* memory_ = nullptr;
 };

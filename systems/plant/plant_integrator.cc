@@ -23,10 +23,10 @@ std::unique_ptr<Integrator> MakePlantIntegrator(PlantIntegrator kind) {
       settings.fixed_step = 1e-4;
       return std::make_unique<ArkodeIntegrator>(settings, ArkodeIntegrator::Method::kExplicit,
                                                 ArkodeIntegrator::kClassicalRk4);
-    case PlantIntegrator::kArkodeHeun:
+    case PlantIntegrator::kArkodeRalston:
       settings.fixed_step = 1e-4;
       return std::make_unique<ArkodeIntegrator>(settings, ArkodeIntegrator::Method::kExplicit,
-                                                ARKODE_HEUN_EULER_2_1_2);
+                                                ArkodeIntegrator::kRalston);
     case PlantIntegrator::kArkodeKnothWolke:
       settings.fixed_step = 1e-4;
       return std::make_unique<ArkodeIntegrator>(settings, ArkodeIntegrator::Method::kExplicit,
@@ -40,7 +40,7 @@ std::unique_ptr<Integrator> MakePlantIntegrator(PlantIntegrator kind) {
 std::vector<PlantIntegrator> AllPlantIntegrators() {
   return {PlantIntegrator::kArkodeExplicit,  PlantIntegrator::kArkodeExplicitMaxStep,
           PlantIntegrator::kCvodeBdf,        PlantIntegrator::kRk4,
-          PlantIntegrator::kArkodeRk4,       PlantIntegrator::kArkodeHeun,
+          PlantIntegrator::kArkodeRk4,       PlantIntegrator::kArkodeRalston,
           PlantIntegrator::kArkodeKnothWolke};
 }
 
@@ -54,8 +54,8 @@ std::string PlantIntegratorName(PlantIntegrator kind) {
       return "rk4";
     case PlantIntegrator::kArkodeRk4:
       return "arkode_rk4";
-    case PlantIntegrator::kArkodeHeun:
-      return "arkode_heun";
+    case PlantIntegrator::kArkodeRalston:
+      return "arkode_ralston";
     case PlantIntegrator::kArkodeKnothWolke:
       return "arkode_knoth_wolke";
     case PlantIntegrator::kArkodeExplicit:

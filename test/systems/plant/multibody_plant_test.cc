@@ -310,6 +310,66 @@ TEST(MultibodyPlant, StandingA1RestsOnItsFeetAndATrunkOnTheGroundIsACrash) {
   EXPECT_NEAR(plant->GetOutputPort("state").EvalVector(*context).segment<4>(3).norm(), 1.0, 1e-15);
 }
 
+TEST(MultibodyPlant, TorqueScaleIsAWeakerOrStrongerMotorAfterTheLimits) {
+  const std::unique_ptr<MultibodyPlant> plant = MakeA1Plant();
+  MultibodyPlantConfig config = plant->default_config();
+  config.joint_damping = config.joint_friction = false;
+  config.torque_scale = VectorXd::Constant(12, 1.0);
+  config.torque_scale[0] = 0.9;
+  config.torque_scale[1] = 1.1;
+  VectorXd tau = VectorXd::Zero(12);
+  tau[0] = 100.0;  // saturated at 33.5, then 10 % weaker
+  tau[1] = -5.0;
+  const VectorXd q = plant->model().lower_position_limit.tail(12) * 0.5 +
+                     plant->model().upper_position_limit.tail(12) * 0.5;
+  VectorXd out(12);
+  plant->CalcJointTorques(config, tau, q, VectorXd::Zero(12), out);
+  EXPECT_NEAR(out[0], 0.9 * 33.5, 1e-12);
+  EXPECT_NEAR(out[1], -5.5, 1e-12);
+  MultibodyPlantConfig wrong;
+  wrong.torque_scale = VectorXd::Ones(5);
+  EXPECT_THROW(MakeA1Plant(contact::Terrain(), wrong), std::invalid_argument);
+  wrong.torque_scale = VectorXd::Zero(12);
+  EXPECT_THROW(MakeA1Plant(contact::Terrain(), wrong), std::invalid_argument);
+}
+
+// The landing world switches in only once nothing touches, then the terrain is higher.
+TEST(MultibodyPlant, TheLandingWorldSwitchesInTheAirAndRaisesTheTerrain) {
+  MultibodyPlantConfig config;
+  config.landing_world.enabled = true;
+  config.landing_world.after_s = 0.002;
+  config.landing_world.height_offset_m = 0.03;
+  config.landing_world.friction_coefficient = 0.3;
+  const a1::A1Parameters a1;
+  const auto run = [&](double lift, double duration) {
+    DiagramBuilder builder("landing_world");
+    auto* plant = builder.AddNamedSystem("plant", MakeA1Plant(contact::Terrain(), config));
+    auto* zero =
+        builder.AddNamedSystem("zero", std::make_unique<ConstantVectorSource>(VectorXd::Zero(12)));
+    builder.Connect(zero->get_output_port(0), plant->GetInputPort("tau"));
+    auto diagram = builder.Build();
+    Simulator simulator(*diagram);
+    Context& context = diagram->GetMutableSubsystemContext(*plant, &simulator.get_mutable_context());
+    VectorXd q = A1RestingConfiguration(*plant, a1.standing_leg_pose, 0.0);
+    q[2] += lift;
+    plant->SetDefaultState(&context, q, VectorXd::Zero(18));
+    simulator.AdvanceTo(duration);
+    const double flag = plant->GetOutputPort("landing_world").EvalVector(context)[0];
+    const VectorXd forces = plant->GetOutputPort("contact_forces").EvalVector(context);
+    return std::pair{flag, forces.reshaped(3, 4).row(2).sum()};
+  };
+  // Standing: the feet touch, so it never switches (not before after_s, nor after).
+  EXPECT_EQ(run(0.0, 0.01).first, 0.0);
+  // 0.1 m up: it switches at the first check from after_s on; the feet then meet the raised
+  // terrain 0.03 m earlier, so after 0.12 s of free fall (7 cm) they already push on it.
+  EXPECT_EQ(run(0.1, 0.001).first, 0.0);
+  const auto [flag, force] = run(0.1, 0.125);
+  EXPECT_EQ(flag, 1.0);
+  EXPECT_GT(force, 10.0);
+  config.landing_world.enabled = false;
+  EXPECT_EQ(run(0.1, 0.125).second, 0.0);  // without it the feet are still 3 cm up
+}
+
 TEST(MultibodyPlant, RejectsBadConfigAndStateSizes) {
   MultibodyPlantConfig config;
   config.joint_friction_regularization = 0.0;
