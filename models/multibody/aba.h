@@ -54,8 +54,10 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
     const int iv = model.idx_v[i];
     const int p = model.parent[i];
     if (model.joint_type[i] == JointType::kFree) {
+      // Articulated inertias are symmetric positive definite: a Cholesky factor, solved against
+      // one vector in pass 3, is all the free joint needs (not D^-1 as a matrix).
       data.U[i] = data.IA[i];
-      data.Dinv[i] = data.IA[i].ldlt().solve(Matrix6<T>::Identity());
+      data.D_llt[i].compute(data.IA[i]);
       data.u[i] = tau.template segment<6>(iv) - data.pA[i];
       if (p > 0) {
         // Ia = IA - IA IA^-1 IA = 0: only the bias is transmitted.
@@ -86,7 +88,7 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
     const Vector6<T> parent_acceleration = p > 0 ? data.a_gf[p] : world_acceleration;
     Vector6<T> acc = data.liMi[i].ActInvMotion(parent_acceleration) + data.c[i];
     if (model.joint_type[i] == JointType::kFree) {
-      const Vector6<T> qdd = data.Dinv[i] * (data.u[i] - data.U[i].transpose() * acc);
+      const Vector6<T> qdd = data.D_llt[i].solve(data.u[i] - data.U[i] * acc);  // U = IA, symmetric
       data.ddq.template segment<6>(iv) = qdd;
       acc += qdd;
     } else {

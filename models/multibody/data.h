@@ -10,6 +10,8 @@
 
 #include <vector>
 
+#include <Eigen/Cholesky>
+
 #include "models/multibody/model.h"
 
 namespace caper::multibody {
@@ -31,8 +33,10 @@ class DataTpl {
   std::vector<SpatialInertiaTpl<T>> Ycrb, oYcrb;
 
   // ABA workspace: articulated inertias and bias forces (body frame), velocity-product
-  // accelerations c, and the joint-space quantities U = IA S, D^-1, u = tau - S^T pA.
+  // accelerations c, and the joint-space quantities U = IA S, D^-1, u = tau - S^T pA; for a free
+  // joint (S = I) the Cholesky factor of D = IA instead of D^-1.
   std::vector<Matrix6<T>> IA, U, Dinv;
+  std::vector<Eigen::LLT<Matrix6<T>>> D_llt;
   std::vector<Vector6<T>> pA, c, u;
 
   // Centre of mass (world) and its Jacobian (3 x nv); per-subtree mass and first moment (world).
@@ -68,6 +72,7 @@ DataTpl<T>::DataTpl(const Model& model)
       IA(model.njoints, Matrix6<T>::Zero()),
       U(model.njoints, Matrix6<T>::Zero()),
       Dinv(model.njoints, Matrix6<T>::Zero()),
+      D_llt(model.njoints),
       pA(model.njoints, Vector6<T>::Zero()),
       c(model.njoints, Vector6<T>::Zero()),
       u(model.njoints, Vector6<T>::Zero()),
