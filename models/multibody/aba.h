@@ -45,9 +45,8 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
     } else {
       data.c[i].setZero();
     }
-    const SpatialInertiaTpl<T> inertia = model.inertia[i].template cast<T>();
-    data.IA[i] = inertia.Matrix();
-    data.pA[i] = CrossForce(data.v[i], inertia.Apply(data.v[i]));
+    data.IA[i] = data.I_body[i];
+    data.pA[i] = CrossForce(data.v[i], Vector6<T>(data.I_body[i] * data.v[i]));
     if (fext != nullptr) data.pA[i] -= (*fext)[i];
   }
   for (int i = model.njoints - 1; i > 0; --i) {
@@ -75,7 +74,7 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
       if (p > 0) {
         const Matrix6<T> ia = data.IA[i] - (ucol * dinv) * ucol.transpose();
         const Vector6<T> pa = data.pA[i] + ia * data.c[i] + ucol * (dinv * u);
-        data.IA[p] += data.liMi[i].ActInertiaMatrix(ia);
+        data.liMi[i].AddActInertiaMatrix(ia, &data.IA[p]);
         data.pA[p] += data.liMi[i].ActForce(pa);
       }
     }

@@ -16,6 +16,9 @@
 
 namespace caper::multibody {
 
+/// The workspace of the algorithms for one model: sized for it, and holding its bodies' inertia
+/// matrices (I_body). It belongs to the model it was made from: after changing the model (a
+/// payload by AddPointMass), make a new one.
 template <typename T>
 class DataTpl {
  public:
@@ -38,6 +41,9 @@ class DataTpl {
   std::vector<Matrix6<T>> IA, U, Dinv;
   std::vector<Eigen::LLT<Matrix6<T>>> D_llt;
   std::vector<Vector6<T>> pA, c, u;
+  /// Each body's spatial inertia as a 6x6 matrix (the model's, in the body frame): ABA's
+  /// starting articulated inertia, made once.
+  std::vector<Matrix6<T>> I_body;
 
   // Centre of mass (world) and its Jacobian (3 x nv); per-subtree mass and first moment (world).
   Vector3<T> com;
@@ -81,6 +87,11 @@ DataTpl<T>::DataTpl(const Model& model)
       subtree_mass(model.njoints, T(0)),
       subtree_first_moment(model.njoints, Vector3<T>::Zero()),
       hg(Vector6<T>::Zero()),
-      Ag(Matrix6X<T>::Zero(6, model.nv)) {}
+      Ag(Matrix6X<T>::Zero(6, model.nv)) {
+  I_body.reserve(model.njoints);
+  for (int i = 0; i < model.njoints; ++i) {
+    I_body.push_back(model.inertia[i].template cast<T>().Matrix());
+  }
+}
 
 }  // namespace caper::multibody

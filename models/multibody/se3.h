@@ -106,6 +106,34 @@ class SE3Tpl {
     return out;
   }
 
+  /// *out += ActInertiaMatrix(m) for a symmetric m (an inertia), without the temporaries: the
+  /// three rotated blocks, then the shift by p as cross products with p (P X = p × columns of X)
+  /// instead of products with the skew matrix. (Rotating the blocks by mixing two rows and
+  /// columns, for a joint on a principal axis, measured no fewer instructions than Eigen's
+  /// unrolled 3x3 products.)
+  void AddActInertiaMatrix(const Matrix6<T>& m, Matrix6<T>* out) const {
+    const Matrix3<T>& r = rotation_;
+    const Vector3<T>& p = translation_;
+    const Matrix3<T> a = r * m.template topLeftCorner<3, 3>() * r.transpose();
+    const Matrix3<T> b = r * m.template topRightCorner<3, 3>() * r.transpose();
+    const Matrix3<T> c = r * m.template bottomRightCorner<3, 3>() * r.transpose();
+    Matrix3<T> pa, pb;
+    for (int k = 0; k < 3; ++k) {
+      pa.col(k) = p.cross(a.col(k));
+      pb.col(k) = p.cross(b.col(k));
+    }
+    const Matrix3<T> top_right = b + pa.transpose();
+    // −(P A) P = rows p × (row k of P A).
+    Matrix3<T> bottom_right = c + pb + pb.transpose();
+    for (int k = 0; k < 3; ++k) {
+      bottom_right.row(k) += p.cross(Vector3<T>(pa.row(k).transpose())).transpose();
+    }
+    out->template topLeftCorner<3, 3>() += a;
+    out->template topRightCorner<3, 3>() += top_right;
+    out->template bottomLeftCorner<3, 3>() += top_right.transpose();
+    out->template bottomRightCorner<3, 3>() += bottom_right;
+  }
+
   template <typename U>
   SE3Tpl<U> cast() const {
     return SE3Tpl<U>(rotation_.template cast<U>(), translation_.template cast<U>());
