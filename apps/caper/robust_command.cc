@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "apps/caper/run_command.h"
@@ -20,6 +21,7 @@ struct RobustArguments {
   long long seed = 1;
   int jobs = 0;
   std::string perturbations;
+  std::string plans;
   std::string out;
   bool json = false;
   bool no_cache = false;
@@ -29,8 +31,18 @@ struct RobustArguments {
 };
 
 int Run(const RobustArguments& a) {
-  const opt::JumpTask task = LoadTaskOrThrow(a.task);
+  opt::JumpTask task;
+  std::optional<JumpPlans> given;
+  if (!a.plans.empty()) {
+    given = LoadJumpPlans(a.plans, &task);
+    if (!a.task.empty()) throw BadInput("give a TASK or --plans DIR, not both");
+  } else if (a.task.empty()) {
+    throw BadInput("a TASK (or --plans DIR) is required");
+  } else {
+    task = LoadTaskOrThrow(a.task);
+  }
   robust::RobustOptions options;
+  options.given_plans = given;
   options.trials = a.trials;
   options.seed = static_cast<std::uint64_t>(a.seed);
   options.jobs = a.jobs;
@@ -84,8 +96,9 @@ void AddRobustCommand(CLI::App& app) {
   auto a = std::make_shared<RobustArguments>();
   CLI::App* command = app.add_subcommand(
       "robust", "Run a jump's closed loop under random perturbations (Monte Carlo)");
-  command->add_option("task", a->task, "A built-in task name (see `caper tasks`) or a YAML file")
-      ->required();
+  command->add_option("task", a->task, "A built-in task name (see `caper tasks`) or a YAML file");
+  command->add_option("--plans", a->plans,
+                      "A run folder whose saved plans to try (instead of planning TASK)");
   command->add_option("--trials", a->trials, "Number of trials (default 100)")
       ->check(CLI::Range(1, 1000000));
   command->add_option("--seed", a->seed, "Seed of the trials' draws (default 1)")

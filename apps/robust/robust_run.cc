@@ -79,10 +79,14 @@ RobustResult RunRobust(const opt::JumpTask& task, const RobustOptions& options) 
   if (options.trials < 1) throw std::invalid_argument("caper robust: --trials must be >= 1");
   RobustResult result;
   result.task = task.name;
-  // Plan once, into the run folder's plan cache (a second run with the same task reuses it).
+  // Plan once, into the run folder's plan cache (a second run with the same task reuses it), or
+  // take the plans given.
   cli::MakeRunDirectory(options.run.out_dir);
-  result.plans = cli::RunJump(task, options.run, /*simulate=*/false).plans;
+  result.plans = options.given_plans ? *options.given_plans
+                                     : cli::RunJump(task, options.run, /*simulate=*/false).plans;
   if (!result.plans.ok()) return result;
+  const opt::SrbPlan* srb = options.given_plans ? &result.plans.srb : nullptr;
+  const opt::JointPlan* joint = options.given_plans ? &result.plans.joint_plan : nullptr;
 
   // Every trial's planners answer from memory, filled from the folder by the first lookup.
   const auto cache = std::make_shared<MemoryPlanCache>(
@@ -98,7 +102,8 @@ RobustResult RunRobust(const opt::JumpTask& task, const RobustOptions& options) 
       trial.draw = Draw(options, simulation, i);
       try {
         trial.outcome =
-            RunTrial(task, simulation, options.ranges, trial.draw, landing_after).outcome;
+            RunTrial(task, simulation, options.ranges, trial.draw, landing_after, srb, joint)
+                .outcome;
       } catch (const std::exception& e) {
         trial.error = e.what();
         trial.outcome.failure = std::string("error: ") + e.what();
@@ -207,7 +212,8 @@ nlohmann::ordered_json WriteRobustFolder(const std::string& dir, const opt::Jump
         std::make_shared<cli::RunFolderPlanCache>(options.run.out_dir, true));
     const JumpSimulationResult again =
         RunTrial(task, TrialOptions(options, cache, /*log=*/true), options.ranges, worst.draw,
-                 LandingWorldTime(r.plans.srb));
+                 LandingWorldTime(r.plans.srb), options.given_plans ? &r.plans.srb : nullptr,
+                 options.given_plans ? &r.plans.joint_plan : nullptr);
     json["worst_trial_reproduced"] =
         again.outcome.success == worst.outcome.success &&
         again.outcome.final_position_error_m == worst.outcome.final_position_error_m;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct RobustOptions {
   /// Planning (the run folder DIR/plan is the planners' cache), the pipeline and the success
   /// criteria of every trial.
   cli::JumpRunOptions run;
+  /// Plans to try instead of planning (a run folder's, `caper robust --plans DIR`): the trials
+  /// then run them as they are, whatever made them.
+  std::optional<cli::JumpPlans> given_plans;
 };
 
 struct TrialResult {

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "framework/primitives/constant_value_source.h"
 #include "framework/primitives/discrete_delay.h"
 #include "models/a1/a1_model.h"
 #include "models/multibody/point_mass.h"
@@ -110,7 +111,8 @@ double LandingWorldTime(const opt::SrbPlan& plan) {
 
 JumpSimulationResult RunTrial(const opt::JumpTask& task, const JumpSimulationOptions& base,
                               const PerturbationRanges& ranges, const TrialDraw& d,
-                              double landing_after_s) {
+                              double landing_after_s, const opt::SrbPlan* srb_plan,
+                              const opt::JointPlan* joint_plan) {
   JumpSimulationOptions options = base;
   const JumpPipelineOptions& pipeline = options.pipeline;
   const multibody::Model& nominal = pipeline.model ? *pipeline.model : a1::A1Model();
@@ -134,6 +136,11 @@ JumpSimulationResult RunTrial(const opt::JumpTask& task, const JumpSimulationOpt
   plant.landing_world.height_offset_m = d.landing_height_m;
 
   JumpPipelineBlocks blocks;
+  if (srb_plan != nullptr && joint_plan != nullptr) {
+    blocks.srb_planner = std::make_unique<ConstantValueSource<opt::SrbPlan>>(*srb_plan, "srb_plan");
+    blocks.full_body_planner =
+        std::make_unique<ConstantValueSource<opt::JointPlan>>(*joint_plan, "joint_plan");
+  }
   blocks.plant = std::make_unique<MultibodyPlant>(std::move(model), opt::TaskTerrain(task), plant);
   const int num_joints = static_cast<int>(nominal.nv) - 6;
   if (d.latency_steps > 0) {

@@ -47,9 +47,11 @@ TrialDraw DrawTrial(const PerturbationRanges& ranges, std::uint64_t seed, int in
 /// sensing noise's sigmas from `ranges`), from the plan's start displaced by the draw's initial
 /// offset. `landing_after_s` is when the landing world may switch in (mid-flight of the plan).
 /// Throws what the blocks throw.
+/// With `srb_plan` and `joint_plan` the planners are replaced by constant sources of them.
 JumpSimulationResult RunTrial(const opt::JumpTask& task, const JumpSimulationOptions& options,
                               const PerturbationRanges& ranges, const TrialDraw& draw,
-                              double landing_after_s);
+                              double landing_after_s, const opt::SrbPlan* srb_plan = nullptr,
+                              const opt::JointPlan* joint_plan = nullptr);
 
 /// Mid-flight of the plan's last flight phase (the phase without stance feet), or its end.
 double LandingWorldTime(const opt::SrbPlan& plan);

@@ -14,6 +14,7 @@
 #include "framework/common/find_resource.h"
 #include "framework/common/version.h"
 #include "framework/math/so3.h"
+#include "models/a1/a1_model.h"
 #include "models/a1/a1_parameters.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/jump_task/jump_task_writer.h"
@@ -173,6 +174,27 @@ nlohmann::ordered_json FullBodySummary(const opt::JointPlan& plan) {
   return j;
 }
 
+nlohmann::ordered_json PlanPhysicsJson(const opt::PlanPhysics& physics) {
+  nlohmann::ordered_json j;
+  j["ok"] = physics.ok;
+  j["max_vertical_error"] = physics.max_vertical_error;
+  j["max_horizontal_acceleration_m_s2"] = physics.max_horizontal_acceleration;
+  j["max_angular_momentum_drift"] = physics.max_angular_momentum_drift;
+  j["max_stance_force_error"] = physics.max_stance_force_error;
+  j["flights"] = nlohmann::ordered_json::array();
+  for (const opt::FlightPhysics& f : physics.flights) {
+    j["flights"].push_back(
+        {{"knots", {f.first_knot, f.last_knot}},
+         {"com_acceleration_m_s2",
+          {f.com_acceleration.x(), f.com_acceleration.y(), f.com_acceleration.z()}},
+         {"com_fit_residual_m", f.com_fit_residual_m},
+         {"angular_momentum_nms",
+          {f.angular_momentum.x(), f.angular_momentum.y(), f.angular_momentum.z()}},
+         {"angular_momentum_drift", f.angular_momentum_drift}});
+  }
+  return j;
+}
+
 JumpSimulationOptions RunSimulationOptions(const JumpRunOptions& options) {
   JumpSimulationOptions simulation = options.simulation;
   simulation.pipeline.srb.knot_scale = options.knot_scale;
@@ -312,7 +334,11 @@ nlohmann::ordered_json WriteSummary(const std::string& dir, const opt::JumpTask&
   j["terrain"] = {{"platforms", platforms}};
   j["plans_from_cache"] = plans.from_cache();
   j["srb"] = SrbSummary(plans.srb);
-  if (plans.full_body_ran()) j["full_body"] = FullBodySummary(plans.joint_plan);
+  if (plans.full_body_ran()) {
+    j["full_body"] = FullBodySummary(plans.joint_plan);
+    j["full_body"]["physics"] =
+        PlanPhysicsJson(opt::CheckPlanPhysics(a1::A1Model(), plans.joint_plan));
+  }
   if (!plans.ok()) j["planning_failure"] = plans.failure;
   if (!simulation.is_null()) j["simulation"] = simulation;
   opt::WriteJsonFile(j, (fs::path(dir) / "summary.json").string());

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "optimization/full_body/joint_plan.h"
+#include "optimization/full_body/plan_physics.h"
 #include "optimization/jump_task/jump_task.h"
 #include "optimization/srb_timing/srb_plan.h"
 #include "systems/pipeline/jump_outcome_json.h"
@@ -91,6 +92,8 @@ void WriteSimulationLogs(const std::string& dir, const opt::SrbPlan& srb,
 /// plan, {"status", "success", "solve_time_s", ...} of the joint plan (null if it did not run).
 nlohmann::ordered_json SrbSummary(const opt::SrbPlan& plan);
 nlohmann::ordered_json FullBodySummary(const opt::JointPlan& plan);
+/// The plan's physics figures (opt::CheckPlanPhysics) as summary.json's full_body.physics.
+nlohmann::ordered_json PlanPhysicsJson(const opt::PlanPhysics& physics);
 
 /// Writes `dir`/summary.json (the run's summary; `simulation` may be null) and returns it.
 nlohmann::ordered_json WriteSummary(const std::string& dir, const opt::JumpTask& task,

@@ -220,8 +220,8 @@ void FullBodyTranscription::AddVariables(const FullBodyReference& reference) {
     q_hi.segment<12>(18 * k + 6) = model_.upper_position_limit.tail(12);
     v_lo.segment<6>(18 * k).setConstant(-kInf);
     v_hi.segment<6>(18 * k).setConstant(kInf);
-    v_hi.segment<12>(18 * k + 6) = model_.velocity_limit.tail(12);
-    v_lo.segment<12>(18 * k + 6) = -model_.velocity_limit.tail(12);
+    v_hi.segment<12>(18 * k + 6) = task_.full_body.speed_fraction * model_.velocity_limit.tail(12);
+    v_lo.segment<12>(18 * k + 6) = -v_hi.segment<12>(18 * k + 6);
     if (k >= first_posing) {  // pre-landing configuration (and the final one at k = N)
       q_lo.segment<12>(18 * k + 6) = d.final_joints;
       q_hi.segment<12>(18 * k + 6) = d.final_joints;
@@ -248,7 +248,8 @@ void FullBodyTranscription::AddVariables(const FullBodyReference& reference) {
   v_lo.head(18).setZero();
   v_hi.head(18).setZero();
   v_init.head(18).setZero();
-  const Eigen::VectorXd tau_max = model_.effort_limit.tail(12).replicate(num_intervals_, 1);
+  const Eigen::VectorXd tau_max =
+      (task_.full_body.effort_fraction * model_.effort_limit.tail(12)).replicate(num_intervals_, 1);
   Eigen::VectorXd tau_init = Eigen::VectorXd::Zero(12 * num_intervals_);
 
   const double weight = model_.TotalMass() * -model_.gravity.z();

@@ -62,6 +62,10 @@ struct FullBodySettings {
   /// The transcription for fast flips: the base on SO(3) × R³ and the base rows of (4) as the
   /// centroidal momentum balance (FullBodyOptions::world_frame_step and kMomentumBalance).
   bool momentum_transcription = false;
+  /// Plan within this fraction of each joint's effort and speed limit (the URDF's), so that the
+  /// feedback keeps the rest to correct with: a plan on its limits leaves the controllers none.
+  double effort_fraction = 1.0;
+  double speed_fraction = 1.0;
   // The joints' viscous and Coulomb friction (the URDF's) in (4), as the plant has them, so that
   // the planned torques are those the plant needs: the barrel roll lands nearer its target
   // (benchmarks/RESULTS.md, "The pipeline in closed loop").

@@ -140,6 +140,12 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
   if (!(fb.min_normal_force >= 0.0)) {
     return JumpTaskProblem{"full_body.min_normal_force", "must be >= 0"};
   }
+  for (const auto& [key, fraction] : {std::pair{"full_body.effort_fraction", fb.effort_fraction},
+                                      std::pair{"full_body.speed_fraction", fb.speed_fraction}}) {
+    if (!(fraction > 0.0 && fraction <= 1.0)) {
+      return JumpTaskProblem{key, "must be in (0, 1], got " + Num(fraction)};
+    }
+  }
   if (!IsFullBodyKnotStep(fb.dt)) {
     return JumpTaskProblem{"full_body.dt",
                            "must be in " + FullBodyKnotStepRange() + ", got " + Num(fb.dt)};

@@ -23,6 +23,10 @@ inline nlohmann::ordered_json JumpOutcomeToJson(const JumpOutcome& o) {
   j["max_commanded_torque_nm"] = o.max_commanded_torque_nm;
   j["simulated_time_s"] = o.simulated_time_s;
   j["realtime_factor"] = o.realtime_factor;
+  j["lift_off"] = {{"time_s", o.lift_off_time_s},
+                   {"com_velocity_error_m_s", o.lift_off_com_velocity_error_m_s},
+                   {"angular_momentum_error_nms", o.lift_off_angular_momentum_error_nms},
+                   {"plan_angular_momentum_nms", o.lift_off_plan_angular_momentum_nms}};
   return j;
 }
 

@@ -11,6 +11,7 @@
 #include "framework/primitives/vector_log_sink.h"
 #include "framework/simulator/simulator.h"
 #include "models/multibody/center_of_mass.h"
+#include "models/multibody/centroidal.h"
 
 namespace caper {
 namespace {
@@ -149,8 +150,33 @@ JumpSimulationResult JumpSimulation::Run(const Eigen::Isometry3d& initial_offset
   // would otherwise be evaluated again at every 0.1 ms step, and a knee or trunk strike lasts
   // longer than that.
   double next_contact_check = 0.0;
+  // The plan's lift-off: its first knot without contact force after one with.
+  int lift_off_knot = -1;
+  for (int k = 1; k < plan.num_knots() && lift_off_knot < 0; ++k) {
+    if (plan.contact_forces.col(k).isZero(0.0) && !plan.contact_forces.col(k - 1).isZero(0.0)) {
+      lift_off_knot = k;
+    }
+  }
+  const multibody::Model& nominal = p.plant->model();
+  multibody::Data momentum_data(nominal);
+  const auto momentum = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    return Eigen::Matrix<double, 6, 1>(multibody::CentroidalMomentum(nominal, momentum_data, q, v));
+  };
+  bool lift_off_measured = lift_off_knot < 0;
   simulator.set_monitor([&](const Context& context) {
     const double t = context.get_time();
+    if (!lift_off_measured && t >= lift_off_knot * plan.dt - 1e-9) {
+      lift_off_measured = true;
+      const Eigen::VectorXd& x = state_port.EvalVector(plant_context);
+      const double mass = nominal.TotalMass();
+      const Eigen::Matrix<double, 6, 1> sim = momentum(x.head(nominal.nq), x.tail(nominal.nv));
+      const Eigen::Matrix<double, 6, 1> planned =
+          momentum(plan.q.col(lift_off_knot), plan.v.col(lift_off_knot));
+      out.lift_off_time_s = t;
+      out.lift_off_com_velocity_error_m_s = (sim.head<3>() - planned.head<3>()).norm() / mass;
+      out.lift_off_angular_momentum_error_nms = (sim.tail<3>() - planned.tail<3>()).norm();
+      out.lift_off_plan_angular_momentum_nms = planned.tail<3>().norm();
+    }
     if (t >= next_contact_check) {
       next_contact_check = t + options.log_period - 1e-9;
       if (body_contact_port.EvalVector(plant_context)[0] > 0.5) out.body_contact = true;

@@ -58,6 +58,13 @@ struct JumpOutcome {
   double realtime_factor = 0.0;          ///< simulated / wall time
   double max_torque_nm = 0.0;            ///< of the torque the plant applies (saturated)
   double max_commanded_torque_nm = 0.0;  ///< of the controllers' command, before saturation
+  /// At the plan's lift-off (its first knot without contact force, t_lo): how far the robot's
+  /// centroidal momentum is from the plan's, as COM velocity (m/s) and angular momentum about the
+  /// COM (N·m·s), and the plan's own angular momentum there; -1 when the plan has no flight.
+  double lift_off_time_s = -1.0;
+  double lift_off_com_velocity_error_m_s = -1.0;
+  double lift_off_angular_momentum_error_nms = -1.0;
+  double lift_off_plan_angular_momentum_nms = -1.0;
 };
 
 struct JumpSimulationResult {
