@@ -7,6 +7,7 @@
 #include <string>
 
 #include "framework/common/atomic_file.h"
+#include "report/html_page.h"
 
 namespace caper::report {
 namespace {
@@ -19,29 +20,6 @@ std::string Number(double x, int digits = 3) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.*g", digits, x);
   return buffer;
-}
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 struct Axes {
@@ -65,7 +43,7 @@ std::string Frame(const Axes& a, const std::string& x_label, const std::string& 
     s += "<text x=\"" + Number(x, 5) + "\" y=\"" + Number(y, 5) +
          "\" font-size=\"10\" "
          "text-anchor=\"" +
-         anchor + "\">" + Escape(t) + "</text>";
+         anchor + "\">" + EscapeHtml(t) + "</text>";
   };
   text(kLeft, kHeight - kBottom + 12, Number(a.x0), "start");
   text(kWidth - kRight, kHeight - kBottom + 12, Number(a.x1), "end");
@@ -74,7 +52,7 @@ std::string Frame(const Axes& a, const std::string& x_label, const std::string& 
   text((kLeft + kWidth - kRight) / 2, kHeight - 6, x_label, "middle");
   s += "<text x=\"12\" y=\"" + Number((kTop + kHeight - kBottom) / 2, 5) +
        "\" font-size=\"10\" text-anchor=\"middle\" transform=\"rotate(-90 12 " +
-       Number((kTop + kHeight - kBottom) / 2, 5) + ")\">" + Escape(y_label) + "</text>";
+       Number((kTop + kHeight - kBottom) / 2, 5) + ")\">" + EscapeHtml(y_label) + "</text>";
   return s;
 }
 
@@ -122,7 +100,7 @@ std::string Scatter(const RobustPage& p, int column) {
     s += "<circle cx=\"" + Number(a.X(p.values[i][column]), 5) + "\" cy=\"" +
          Number(a.Y(p.position_error[i]), 5) + "\" r=\"2.5\" fill=\"" +
          (p.success[i] ? kSuccess : kFailure) + "\"><title>trial " + std::to_string(i) +
-         (p.success[i] ? "" : ": " + Escape(p.failure[i])) + "</title></circle>";
+         (p.success[i] ? "" : ": " + EscapeHtml(p.failure[i])) + "</title></circle>";
   }
   s += "</svg>";
   return s;
@@ -149,7 +127,7 @@ void WriteRobustPage(const std::string& path, const RobustPage& p) {
       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
       "style-src 'unsafe-inline'; frame-src 'self'\">"
       "<title>caper robust: " +
-      Escape(p.task) +
+      EscapeHtml(p.task) +
       "</title><style>"
       "body{font-family:sans-serif;margin:1.5em;color:#222}"
       ".grid{display:flex;flex-wrap:wrap;gap:12px}"
@@ -159,7 +137,7 @@ void WriteRobustPage(const std::string& path, const RobustPage& p) {
       std::string(kSuccess) + "}.bad{color:" + kFailure +
       "}"
       "iframe{width:100%;height:720px;border:1px solid #ccc}</style></head><body>";
-  html += "<h1>Robustness of " + Escape(p.task) + "</h1>";
+  html += "<h1>Robustness of " + EscapeHtml(p.task) + "</h1>";
   html += "<p id=\"rate\" class=\"" + std::string(rate >= 0.9 ? "ok" : "bad") + "\"><b>" +
           std::to_string(p.successes) + " of " + std::to_string(p.trials) + " trials landed (" +
           Number(100 * rate, 3) + " %)</b>, 95 % interval [" + Number(100 * p.ci_low, 3) + " %, " +
@@ -170,7 +148,7 @@ void WriteRobustPage(const std::string& path, const RobustPage& p) {
   } else {
     html += "<table><tr><th>reason</th><th>trials</th></tr>";
     for (const auto& [reason, count] : p.failures) {
-      html += "<tr><td>" + Escape(reason) + "</td><td>" + std::to_string(count) + "</td></tr>";
+      html += "<tr><td>" + EscapeHtml(reason) + "</td><td>" + std::to_string(count) + "</td></tr>";
     }
     html += "</table>";
   }
@@ -184,8 +162,8 @@ void WriteRobustPage(const std::string& path, const RobustPage& p) {
   html += "</div>";
   if (!p.worst_report.empty()) {
     html += "<h2>The worst trial (" + std::to_string(p.worst_trial) + ")</h2><p><a href=\"" +
-            Escape(p.worst_report) + "\">Open its report</a> (replay, plots).</p><iframe src=\"" +
-            Escape(p.worst_report) + "\" title=\"worst trial\"></iframe>";
+            EscapeHtml(p.worst_report) + "\">Open its report</a> (replay, plots).</p><iframe src=\"" +
+            EscapeHtml(p.worst_report) + "\" title=\"worst trial\"></iframe>";
   }
   html += "</body></html>\n";
   WriteFileAtomically(path, html);
