@@ -28,6 +28,7 @@ struct RobustArguments {
   double knot_scale = 1.0;
   double dt = 0.0;
   double max_solve_time = 600.0;
+  bool landing_posture = false;
 };
 
 int Run(const RobustArguments& a) {
@@ -60,6 +61,7 @@ int Run(const RobustArguments& a) {
   options.run.dt = a.dt;
   options.run.full_body_max_wall_time_s = a.max_solve_time;
   options.run.progress = isatty(STDERR_FILENO) != 0;
+  options.run.simulation.pipeline.predict_landing_posture = a.landing_posture;
   const robust::RobustResult result = robust::RunRobust(task, options);
   if (!result.plans.ok()) {
     std::cerr << "caper robust: " << result.plans.failure << "\n";
@@ -110,6 +112,8 @@ void AddRobustCommand(CLI::App& app) {
   command->add_option("--out", a->out, "Output folder (default: out/robust_TASK)");
   command->add_flag("--json", a->json, "Print robust.json");
   command->add_flag("--no-cache", a->no_cache, "Plan again even if the folder's plans match");
+  command->add_flag("--landing-posture", a->landing_posture,
+                    "Move the landing posture to the touchdown predicted from the flight");
   command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase")
       ->check(CLI::PositiveNumber);
   command

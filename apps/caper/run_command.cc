@@ -120,6 +120,7 @@ struct SimulateArguments {
   bool json = false;
   double friction = -1.0;
   std::string integrator;
+  bool landing_posture = false;
 };
 
 int Simulate(const SimulateArguments& a) {
@@ -127,6 +128,7 @@ int Simulate(const SimulateArguments& a) {
   const JumpPlans plans = LoadJumpPlans(a.dir, &task);
   JumpSimulationOptions options;
   if (a.friction > 0.0) options.pipeline.plant.contact.friction_coefficient = a.friction;
+  options.pipeline.predict_landing_posture = a.landing_posture;
   if (!a.integrator.empty()) {
     bool found = false;
     for (const PlantIntegrator kind : AllPlantIntegrators()) {
@@ -194,8 +196,14 @@ void AddSimulateCommand(CLI::App& app) {
   command->add_flag("--json", a->json, "Print the summary as JSON");
   command->add_option("--friction", a->friction, "Ground friction coefficient of the plant")
       ->check(CLI::PositiveNumber);
-  command->add_option("--integrator", a->integrator,
-                      "Plant integrator: rk4 (default), arkode, arkode_max_step, cvode_bdf");
+  std::string names;
+  for (const PlantIntegrator kind : AllPlantIntegrators()) {
+    names += (names.empty() ? "" : ", ") + PlantIntegratorName(kind) +
+             (kind == kDefaultPlantIntegrator ? " (default)" : "");
+  }
+  command->add_option("--integrator", a->integrator, "Plant integrator: " + names);
+  command->add_flag("--landing-posture", a->landing_posture,
+                    "Move the landing posture to the touchdown predicted from the flight");
   command->callback([a]() { Exit(RunGuarded("simulate", [&] { return Simulate(*a); })); });
 }
 

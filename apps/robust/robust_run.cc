@@ -167,6 +167,13 @@ nlohmann::ordered_json RobustJson(const RobustResult& r, const RobustOptions& op
                            {"max_position_error_m", options.run.simulation.max_position_error_m},
                            {"max_yaw_error_deg", options.run.simulation.max_yaw_error_deg},
                            {"settle_time_s", options.run.simulation.settle_time}};
+  const JumpPipelineOptions& pipeline = options.run.simulation.pipeline;
+  j["controllers"] = {
+      {"predict_landing_posture", pipeline.predict_landing_posture},
+      {"landing_friction_coefficient", pipeline.landing.friction_coefficient},
+      {"landing_kp_position", {pipeline.landing.kp_position.x(), pipeline.landing.kp_position.z()}},
+      {"landing_kd_position",
+       {pipeline.landing.kd_position.x(), pipeline.landing.kd_position.z()}}};
   return j;
 }
 

@@ -46,6 +46,8 @@ void Validate(const LandingQpParameters& p) {
   Require(p.force_weight > 0.0 && std::isfinite(p.force_weight), "force_weight must be > 0");
   Require(p.swing_kp >= 0.0 && p.swing_kd >= 0.0, "swing gains must be >= 0");
   Require(p.qp_max_iterations >= 1, "qp_max_iterations must be >= 1");
+  Require(std::isfinite(p.horizontal_friction_fraction) && p.horizontal_friction_fraction >= 0.0,
+          "horizontal_friction_fraction must be >= 0");
 }
 
 Eigen::VectorXd SetpointVector(const LandingSetpoint& s) {
@@ -240,8 +242,16 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
   // Desired wrench b.
   const Eigen::Matrix3d rotation_des =
       Eigen::AngleAxisd(setpoint[2], Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Vector3d acceleration_des =
+  Eigen::Vector3d acceleration_des =
       p.kp_position.cwiseProduct(position_des - position) - p.kd_position.cwiseProduct(velocity);
+  if (p.horizontal_with_vertical) {
+    const double g = -p.gravity.z();
+    const double support = std::max(0.0, g + acceleration_des.z());
+    acceleration_des.head<2>() *= support / g;
+    const double limit = p.horizontal_friction_fraction * p.friction_coefficient * support;
+    const double horizontal = acceleration_des.head<2>().norm();
+    if (horizontal > limit) acceleration_des.head<2>() *= limit / horizontal;
+  }
   const Eigen::Vector3d rotation_error = math::RotationError(rotation, rotation_des);
   const Eigen::Vector3d angular_acceleration_des =
       rotation *

@@ -51,6 +51,13 @@ struct LandingQpParameters {
   /// after at least 40 ticks with none) instead of pulling it to the setpoint's (x, y): a landing
   /// controller stops the robot; dragging a jump that fell short to its target tips it over.
   bool hold_touchdown_position = false;
+  /// Scale the desired horizontal acceleration by the vertical support it leans on,
+  /// p̈_des,xy ← p̈_des,xy (g + p̈_des,z)₊ / g, and cap its norm at
+  /// horizontal_friction_fraction · μ (g + p̈_des,z)₊: the QP then asks for horizontal force in
+  /// proportion to the normal force it asks for, hard braking while the legs absorb the impact
+  /// and gentle once the robot stands, instead of a wrench the feet cannot hold by friction.
+  bool horizontal_with_vertical = false;
+  double horizontal_friction_fraction = 1.0;
   int qp_max_iterations = 100;
   LandingSetpoint setpoint;  ///< the default setpoint of a new context
 };
@@ -64,7 +71,8 @@ struct LandingQpParameters {
 /// with A = [I … I; [p_f,i − p_c]× …] (6 × 3|C|), p_c the whole-body COM of the model, p_f,i the
 /// world position of foot i, and the desired wrench
 ///   b = [m (p̈_des − g); I_world ω̇_des],
-///   p̈_des = K_p (p_des − p) − K_d ṗ                      (p: base origin, world),
+///   p̈_des = K_p (p_des − p) − K_d ṗ                      (p: base origin, world;
+///            horizontally scaled and capped by the normal support, see horizontal_with_vertical),
 ///   ω̇_des = R (K_R ⊙ e_R − K_ω ⊙ ω_b),  e_R = Log(Rᵀ R_des)   (body axes; safe at any attitude),
 ///   I_world = R I_b Rᵀ,  R_des = Rz(yaw),  p_des = (x, y, height).
 /// (g is the gravity vector, (0, 0, −9.81): −g points up.) The ground is taken flat (normal +z).
@@ -94,7 +102,8 @@ struct LandingQpParameters {
 /// allocate and one controller may run in several contexts at once.
 /// Throws: std::invalid_argument from LegKinematics for feet it cannot resolve, and if a
 /// parameter is out of range (mass ≤ 0, inertia not symmetric positive definite, μ ≤ 0,
-/// f_min < 0 or f_min > f_max, a negative gain or weight, α ≤ 0, qp_max_iterations < 1), naming
+/// f_min < 0 or f_min > f_max, a negative gain, weight or horizontal_friction_fraction, α ≤ 0,
+/// qp_max_iterations < 1), naming
 /// the parameter.
 class LandingQpController final : public LeafSystem {
  public:

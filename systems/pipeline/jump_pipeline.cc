@@ -79,12 +79,28 @@ JumpPipeline AddJumpPipeline(DiagramBuilder* builder, const opt::JumpTask& task,
                                           options.joint_pd_period));
   builder->Connect(p.full_body_planner->GetOutputPort("joint_plan"),
                    p.interpolator->GetInputPort("joint_plan"));
-  for (const char* port : {"foot_pos_des", "foot_vel_des", "tau_des"}) {
+  // The posture references: the plan's, or corrected for the predicted touchdown.
+  const OutputPort* q_des = &p.interpolator->GetOutputPort("q_des");
+  const OutputPort* foot_pos_des = &p.interpolator->GetOutputPort("foot_pos_des");
+  if (options.predict_landing_posture) {
+    p.landing_posture = builder->AddNamedSystem(
+        "landing_posture", std::make_unique<PredictedLandingPosture>(
+                               model, feet, options.landing_posture, options.interpolator_period));
+    builder->Connect(p.full_body_planner->GetOutputPort("joint_plan"),
+                     p.landing_posture->GetInputPort("joint_plan"));
+    builder->Connect(state, p.landing_posture->GetInputPort("state"));
+    builder->Connect(*q_des, p.landing_posture->GetInputPort("q_des"));
+    builder->Connect(*foot_pos_des, p.landing_posture->GetInputPort("foot_pos_des"));
+    q_des = &p.landing_posture->GetOutputPort("q_des");
+    foot_pos_des = &p.landing_posture->GetOutputPort("foot_pos_des");
+  }
+  builder->Connect(*foot_pos_des, p.cartesian_pd->GetInputPort("foot_pos_des"));
+  for (const char* port : {"foot_vel_des", "tau_des"}) {
     builder->Connect(p.interpolator->GetOutputPort(port), p.cartesian_pd->GetInputPort(port));
   }
   builder->Connect(state, p.cartesian_pd->GetInputPort("state"));
   builder->Connect(p.cartesian_pd->GetOutputPort("tau_ff"), p.joint_pd->GetInputPort("tau_ff"));
-  builder->Connect(p.interpolator->GetOutputPort("q_des"), p.joint_pd->GetInputPort("q_des"));
+  builder->Connect(*q_des, p.joint_pd->GetInputPort("q_des"));
   builder->Connect(p.interpolator->GetOutputPort("v_des"), p.joint_pd->GetInputPort("v_des"));
   builder->Connect(state, p.joint_pd->GetInputPort("state"));
 
@@ -108,8 +124,11 @@ JumpPipeline AddJumpPipeline(DiagramBuilder* builder, const opt::JumpTask& task,
   builder->Connect(state, p.landing_controller->GetInputPort("state"));
   builder->Connect(p.detector->GetOutputPort("contact"),
                    p.landing_controller->GetInputPort("contact"));
-  builder->Connect(p.interpolator->GetOutputPort("q_des"),
-                   p.landing_controller->GetInputPort("q_des"));
+  builder->Connect(*q_des, p.landing_controller->GetInputPort("q_des"));
+  if (p.landing_posture) {
+    builder->Connect(p.detector->GetOutputPort("contact"),
+                     p.landing_posture->GetInputPort("contact"));
+  }
 
   // The switch: mode 0 jumping (joint PD), 1 landing.
   p.controller_switch = builder->AddNamedSystem(

@@ -13,6 +13,7 @@
 #include "systems/controllers/contact_detector.h"
 #include "systems/controllers/joint_pd_controller.h"
 #include "systems/controllers/landing_qp_controller.h"
+#include "systems/controllers/predicted_landing_posture.h"
 #include "systems/controllers/trajectory_interpolator.h"
 #include "systems/planners/full_body_planner.h"
 #include "systems/planners/plan_cache.h"
@@ -51,14 +52,24 @@ struct JumpPipelineOptions {
   /// height `landing.setpoint.height` above the terrain there. It holds the touchdown position
   /// (a landing controller stops the robot; the target check judges where the jump put it), with
   /// horizontal position gains softer than the drop test's (60, 14), which pulled a jump that
-  /// fell short towards its target and tipped it over.
+  /// fell short towards its target and tipped it over. Its horizontal braking leans on the
+  /// vertical support (horizontal_with_vertical) inside a cone of μ = 0.4, the least friction the
+  /// robot is meant to land on, not the plan's: the impact's large normal forces stop the
+  /// sideways momentum, and the settled stance is not asked for more than the feet can hold
+  /// (benchmarks/RESULTS.md, "Robustness").
   LandingQpParameters landing = [] {
     LandingQpParameters p;
     p.kp_position.head<2>().setConstant(10.0);
     p.kd_position.head<2>().setConstant(10.0);
     p.hold_touchdown_position = true;
+    p.horizontal_with_vertical = true;
+    p.friction_coefficient = 0.4;
     return p;
   }();
+  /// Move the landing posture to the touchdown predicted from the sensed flight
+  /// (PredictedLandingPosture between the interpolator and the controllers).
+  bool predict_landing_posture = false;
+  PredictedLandingPostureParameters landing_posture;
   MultibodyPlantConfig plant;
 };
 
@@ -82,6 +93,7 @@ struct JumpPipeline {
   System* srb_planner = nullptr;
   System* full_body_planner = nullptr;
   TrajectoryInterpolator* interpolator = nullptr;
+  PredictedLandingPosture* landing_posture = nullptr;  ///< null unless predict_landing_posture
   CartesianPdController* cartesian_pd = nullptr;
   JointPdController* joint_pd = nullptr;
   ContactDetector* detector = nullptr;

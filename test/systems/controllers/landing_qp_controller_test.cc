@@ -157,6 +157,35 @@ TEST_F(LandingQpTest, AsksForTheWrenchOfThePdLaws) {
       << w.tail<3>().transpose() << " vs " << moment.transpose();
 }
 
+TEST_F(LandingQpTest, HorizontalBrakingLeansOnTheVerticalSupport) {
+  LandingQpParameters parameters;
+  parameters.horizontal_with_vertical = true;
+  parameters.horizontal_friction_fraction = 0.5;
+  parameters.kp_position.head<2>().setZero();
+  parameters.kd_position << 10.0, 10.0, 20.0;
+  Make(parameters);
+  const double g = 9.81, m = controller_->parameters().mass;
+  const Eigen::Vector4d all(1, 1, 1, 1);
+  // At the setpoint height, sinking at 0.3 m/s: p̈_des,z = 20 · 0.3, the support g + 6.
+  const double support = g + 20.0 * 0.3;
+  Eigen::VectorXd state = StandingState();
+  state.segment<3>(19) << 0.2, 0.0, -0.3;
+  Outputs run = Tick(state, all, StandingPose());
+  ExpectFeasible(run, all);
+  Eigen::Matrix<double, 6, 1> w = Wrench(state, run);
+  EXPECT_NEAR(w[2], m * support, 2e-3 * m * support);
+  // Uncapped: −K_d v_x scaled by the support, so f_x / f_z = −K_d v_x / g.
+  EXPECT_NEAR(w[0] / w[2], -10.0 * 0.2 / g, 0.02 * 2.0 / g);
+  // Fast: capped at half the cone's μ times the support.
+  state.segment<3>(19) << 2.0, 0.0, -0.3;
+  run = Tick(state, all, StandingPose());
+  ExpectFeasible(run, all);
+  w = Wrench(state, run);
+  const double cap = 0.5 * controller_->parameters().friction_coefficient * support;
+  EXPECT_NEAR(w[0], -m * cap, 0.02 * m * cap);
+  EXPECT_NEAR(w[2], m * support, 2e-2 * m * support);
+}
+
 TEST_F(LandingQpTest, SwingFeetGetNoForceAndArePdHeldAtTheirPosture) {
   LandingQpParameters parameters;
   parameters.swing_kp = 30.0;
