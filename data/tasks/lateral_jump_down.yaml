@@ -25,6 +25,11 @@ total_time: [0.5, 1.4]
 friction: 0.6
 normal_force: [5.0, 250.0]
 clearance: {body: 0.1, foot: 0.0}
+# A sideways touchdown is braked only by friction under feet that must not trip, so the SRB cost
+# also weighs the touchdown's horizontal speed (weights.touchdown_velocity, not in eq. (2)): the
+# flight comes out longer and the robot lands slower sideways (benchmarks/RESULTS.md,
+# "Robustness").
+weights: {touchdown_velocity: 0.5}
 # Foot workspaces of eq. (2c), body frame relative to the COM: the foot contact point under each
 # hip (A1 hips at x = +-0.1805 m, y = +-(0.047 + 0.0838) m) at the nominal COM height 0.27 m; the
 # 0.12 m radius covers the crouch (COM about 0.17 m above the feet) to a nearly extended leg.

@@ -35,6 +35,10 @@ struct SrbWeights {
   double angular_velocity = 0.01;  // ε_Ω
   double force = 1e-4;             // ε_f
   double rotation = 10.0;          // ε_R
+  /// ε_v |v_xy(T)|²: the COM's horizontal speed at touchdown (not in eq. (2)). A landing absorbs
+  /// vertical speed in the legs' stroke, but horizontal speed only through friction under feet
+  /// that must not trip: left free, a sideways jump down lands at 1.5 m/s and tips over.
+  double touchdown_velocity = 0.0;  // ε_v
 };
 
 /// The kinematic box of eq. (2c) for one foot: in the body frame, relative to the COM, the foot

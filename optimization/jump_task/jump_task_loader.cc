@@ -277,11 +277,13 @@ JumpTask ReadTask(const Reader& r, const YAML::Node& root) {
     }
   });
   r.IfPresent(root, top, "weights", [&](N w, P wp) {
-    r.ExpectKeys(w, wp, {"angular_velocity", "force", "rotation"});
+    r.ExpectKeys(w, wp, {"angular_velocity", "force", "rotation", "touchdown_velocity"});
     r.IfPresent(w, wp, "angular_velocity",
                 [&](N n, P p) { t.srb_weights.angular_velocity = r.Number(n, p); });
     r.IfPresent(w, wp, "force", [&](N n, P p) { t.srb_weights.force = r.Number(n, p); });
     r.IfPresent(w, wp, "rotation", [&](N n, P p) { t.srb_weights.rotation = r.Number(n, p); });
+    r.IfPresent(w, wp, "touchdown_velocity",
+                [&](N n, P p) { t.srb_weights.touchdown_velocity = r.Number(n, p); });
   });
   r.IfPresent(root, top, "taylor_exponential",
               [&](N n, P p) { t.taylor_exponential = r.Boolean(n, p); });

@@ -24,11 +24,13 @@ namespace caper::opt {
 //   normal_force: [min, max]
 //   clearance: {body: 0.1, foot: 0.0}
 //   foot_workspaces: [{foot: FR, center: [x, y, z], radius: r}]   # every foot or none
-//   weights: {angular_velocity: 0.01, force: 1e-4, rotation: 10}
+//   weights: {angular_velocity: 0.01, force: 1e-4, rotation: 10, touchdown_velocity: 0}
 //   taylor_exponential: false
 //   full_body: {pre_landing_knots: 0, final_joint_angles: [...], min_normal_force: 5,
 //               joint_friction: true, weights: {configuration: 1, torque: 1e-3, terminal: 10},
-//               dt: 0.01, phase_dt: {rear_legs: 0.005}, momentum_transcription: false}
+//               dt: 0.01, phase_dt: {rear_legs: 0.005}, momentum_transcription: false,
+//               effort_fraction: 1, speed_fraction: 1}   # plan within these fractions of the
+//               limits
 //
 // Rotation vectors are in rad under `rotation_vector`, or in degrees under `rotation_vector_deg`
 // (one of the two, both optional, zero by default). Every mapping is closed: an unknown key is an

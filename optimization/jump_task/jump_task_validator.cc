@@ -124,6 +124,9 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
     return JumpTaskProblem{"weights.angular_velocity", "must be >= 0"};
   if (!(w.force >= 0.0)) return JumpTaskProblem{"weights.force", "must be >= 0"};
   if (!(w.rotation >= 0.0)) return JumpTaskProblem{"weights.rotation", "must be >= 0"};
+  if (!(w.touchdown_velocity >= 0.0) || !std::isfinite(w.touchdown_velocity)) {
+    return JumpTaskProblem{"weights.touchdown_velocity", "must be finite and >= 0"};
+  }
   const FullBodySettings& fb = task.full_body;
   if (fb.pre_landing_knots < 0) {
     return JumpTaskProblem{"full_body.pre_landing_knots",

@@ -94,6 +94,8 @@ std::string JumpTaskToYaml(const JumpTask& t) {
   out << YAML::Key << "angular_velocity" << YAML::Value << Exact(t.srb_weights.angular_velocity);
   out << YAML::Key << "force" << YAML::Value << Exact(t.srb_weights.force);
   out << YAML::Key << "rotation" << YAML::Value << Exact(t.srb_weights.rotation);
+  out << YAML::Key << "touchdown_velocity" << YAML::Value
+      << Exact(t.srb_weights.touchdown_velocity);
   out << YAML::EndMap;
   out << YAML::Key << "taylor_exponential" << YAML::Value << t.taylor_exponential;
   const FullBodySettings& fb = t.full_body;

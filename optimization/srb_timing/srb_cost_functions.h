@@ -22,6 +22,17 @@ struct SquaredNormCost {
   }
 };
 
+/// ε |x_xy|² of a 3-vector's first two entries (ε_v |v_xy|², the touchdown's horizontal speed).
+struct HorizontalSquaredNormCost {
+  static constexpr int kInputSize = 3;
+  double weight = 1.0;
+
+  template <class T>
+  void operator()(const Eigen::Matrix<T, 3, 1>& x, Eigen::Matrix<T, 1, 1>& y) const {
+    y[0] = T(weight) * (x[0] * x[0] + x[1] * x[1]);
+  }
+};
+
 /// ε_f s² |f̂|² dt of a scaled force held over an interval, dt = T_i / N_i: the force term of (2) as
 /// a per-second integral. Eq. (2) sums ε_f f_kᵀf_k per knot; with N_i fixed that makes a longer
 /// phase free (the same number of knots, each with a smaller force), so every T_i ran to its upper

@@ -598,6 +598,13 @@ void SrbTranscription::AddCosts(const JumpTask& task) {
     program_.AddCostTerm(std::make_unique<KnotCostTerm<RotationErrorCost, 9>>(
         "srb_rotation_cost", set_names_, Columns(cols, 9), std::move(cost), exact));
   }
+  if (w.touchdown_velocity > 0.0) {
+    std::vector<int> c;
+    Append(c, V(n), 3);
+    program_.AddCostTerm(std::make_unique<KnotCostTerm<HorizontalSquaredNormCost, 3>>(
+        "srb_touchdown_velocity_cost", set_names_, Columns({c}, 3),
+        HorizontalSquaredNormCost{w.touchdown_velocity}, exact));
+  }
 }
 
 std::vector<double> SrbTranscription::Durations(const Eigen::VectorXd& x) const {

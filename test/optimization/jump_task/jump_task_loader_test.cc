@@ -18,36 +18,36 @@ constexpr double kPi = std::numbers::pi;
 
 // A small valid task; each bad-input test edits one line of it. Line numbers matter below.
 const char* const kValid =
-    "name: hop\n"                                                                      // 1
-    "description: a small hop\n"                                                       // 2
-    "feet: [L, R]\n"                                                                   // 3
-    "start: {position: [0, 0, 0.3]}\n"                                                 // 4
-    "target:\n"                                                                        // 5
-    "  position: [0.5, 0, 0.3]\n"                                                      // 6
-    "  rotation_vector_deg: [0, 0, 90]\n"                                              // 7
-    "platforms:\n"                                                                     // 8
-    "  - {name: step, center: [2, 0, 0.1], size: [1, 1, 0.2]}\n"                       // 9
-    "schedule:\n"                                                                      // 10
-    "  - {name: both, feet: [L, R], knots: 10, duration: [0.2, 0.6], initial: 0.4}\n"  // 11
-    "  - {name: left, feet: [L], knots: 5, duration: [0.1, 0.3]}\n"                    // 12
-    "  - {name: flight, feet: [], knots: 8, duration: [0.1, 0.5], initial: 0.25}\n"    // 13
-    "total_time: [0.5, 1.2]\n"                                                         // 14
-    "friction: 0.8\n"                                                                  // 15
-    "normal_force: [2, 100]\n"                                                         // 16
-    "clearance: {body: 0.05, foot: 0.01}\n"                                            // 17
-    "foot_workspaces:\n"                                                               // 18
-    "  - {foot: L, center: [0, 0.1, -0.3], radius: 0.1}\n"                             // 19
-    "  - {foot: R, center: [0, -0.1, -0.3], radius: 0.1}\n"                            // 20
-    "weights: {angular_velocity: 2, force: 0.001, rotation: 20}\n"                     // 21
-    "taylor_exponential: true\n"                                                       // 22
-    "full_body:\n"                                                                     // 23
-    "  pre_landing_knots: 7\n"                                                         // 24
-    "  final_joint_angles: [0.1, 0.2, 0.3]\n"                                          // 25
-    "  weights: {configuration: 3, torque: 0.01, terminal: 30}\n"                      // 26
-    "  min_normal_force: 4\n"                                                          // 27
-    "  joint_friction: true\n"                                                         // 28
-    "  dt: 0.005\n"                                                                    // 29
-    "  momentum_transcription: true\n";                                                // 30
+    "name: hop\n"                                                                            // 1
+    "description: a small hop\n"                                                             // 2
+    "feet: [L, R]\n"                                                                         // 3
+    "start: {position: [0, 0, 0.3]}\n"                                                       // 4
+    "target:\n"                                                                              // 5
+    "  position: [0.5, 0, 0.3]\n"                                                            // 6
+    "  rotation_vector_deg: [0, 0, 90]\n"                                                    // 7
+    "platforms:\n"                                                                           // 8
+    "  - {name: step, center: [2, 0, 0.1], size: [1, 1, 0.2]}\n"                             // 9
+    "schedule:\n"                                                                            // 10
+    "  - {name: both, feet: [L, R], knots: 10, duration: [0.2, 0.6], initial: 0.4}\n"        // 11
+    "  - {name: left, feet: [L], knots: 5, duration: [0.1, 0.3]}\n"                          // 12
+    "  - {name: flight, feet: [], knots: 8, duration: [0.1, 0.5], initial: 0.25}\n"          // 13
+    "total_time: [0.5, 1.2]\n"                                                               // 14
+    "friction: 0.8\n"                                                                        // 15
+    "normal_force: [2, 100]\n"                                                               // 16
+    "clearance: {body: 0.05, foot: 0.01}\n"                                                  // 17
+    "foot_workspaces:\n"                                                                     // 18
+    "  - {foot: L, center: [0, 0.1, -0.3], radius: 0.1}\n"                                   // 19
+    "  - {foot: R, center: [0, -0.1, -0.3], radius: 0.1}\n"                                  // 20
+    "weights: {angular_velocity: 2, force: 0.001, rotation: 20, touchdown_velocity: 0.4}\n"  // 21
+    "taylor_exponential: true\n"                                                             // 22
+    "full_body:\n"                                                                           // 23
+    "  pre_landing_knots: 7\n"                                                               // 24
+    "  final_joint_angles: [0.1, 0.2, 0.3]\n"                                                // 25
+    "  weights: {configuration: 3, torque: 0.01, terminal: 30}\n"                            // 26
+    "  min_normal_force: 4\n"                                                                // 27
+    "  joint_friction: true\n"                                                               // 28
+    "  dt: 0.005\n"                                                                          // 29
+    "  momentum_transcription: true\n";                                                      // 30
 
 // kValid with line `line` (1-based) replaced by `text` ("" deletes nothing: it blanks the line).
 std::string WithLine(int line, const std::string& text) {
@@ -113,6 +113,7 @@ TEST(JumpTaskLoaderTest, RoundTripsEveryField) {
   EXPECT_EQ(t.srb_weights.angular_velocity, 2.0);
   EXPECT_EQ(t.srb_weights.force, 0.001);
   EXPECT_EQ(t.srb_weights.rotation, 20.0);
+  EXPECT_EQ(t.srb_weights.touchdown_velocity, 0.4);
   EXPECT_TRUE(t.taylor_exponential);
   EXPECT_EQ(t.full_body.pre_landing_knots, 7);
   EXPECT_EQ(t.full_body.final_joint_angles, (std::vector<double>{0.1, 0.2, 0.3}));

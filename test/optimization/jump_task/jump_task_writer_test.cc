@@ -50,6 +50,7 @@ void ExpectSameTask(const JumpTask& a, const JumpTask& b) {
   EXPECT_EQ(a.srb_weights.angular_velocity, b.srb_weights.angular_velocity);
   EXPECT_EQ(a.srb_weights.force, b.srb_weights.force);
   EXPECT_EQ(a.srb_weights.rotation, b.srb_weights.rotation);
+  EXPECT_EQ(a.srb_weights.touchdown_velocity, b.srb_weights.touchdown_velocity);
   EXPECT_EQ(a.taylor_exponential, b.taylor_exponential);
   const FullBodySettings &fa = a.full_body, &fb = b.full_body;
   EXPECT_EQ(fa.pre_landing_knots, fb.pre_landing_knots);
