@@ -1,0 +1,26 @@
+# Forward jump 0.3 m on flat ground (half the shipped forward_jump's 0.6 m), adapted from
+# forward_jump.yaml. Schedule: four legs, rear legs, flight; a short hop needs a shorter flight.
+# Knots: N_i ~ T_i / 0.02 s at the expected timings.
+name: forward_jump_30cm
+description: "0.3 m forward on flat ground; four legs, rear legs, flight"
+robot: a1
+feet: [FR, FL, RR, RL]
+start: {position: [0.0, 0.0, 0.27]}
+target: {position: [0.3, 0.0, 0.27]}
+schedule:
+  - {name: four_legs, feet: [FR, FL, RR, RL], knots: 25, duration: [0.3, 0.8], initial: 0.5}
+  - {name: rear_legs, feet: [RR, RL], knots: 13, duration: [0.1, 0.4], initial: 0.25}
+  - {name: flight, feet: [], knots: 12, duration: [0.12, 0.5], initial: 0.25}
+total_time: [0.5, 1.7]
+friction: 0.6
+normal_force: [5.0, 250.0]
+clearance: {body: 0.1, foot: 0.0}
+# Foot workspaces of eq. (2c), as in the shipped tasks: the foot under each hip at COM height
+# 0.27 m, radius 0.12 m.
+foot_workspaces:
+  - {foot: FR, center: [0.18, -0.13, -0.27], radius: 0.12}
+  - {foot: FL, center: [0.18, 0.13, -0.27], radius: 0.12}
+  - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
+  - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
+full_body:
+  pre_landing_knots: 10

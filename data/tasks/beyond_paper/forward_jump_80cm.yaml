@@ -1,0 +1,26 @@
+# Forward jump 0.8 m on flat ground (longer than the shipped forward_jump's 0.6 m), adapted from
+# forward_jump.yaml. Schedule: four legs, rear legs, flight; the flight's upper bound is raised
+# to 0.7 s and its knots to 20 for the longer ballistic phase.
+name: forward_jump_80cm
+description: "0.8 m forward on flat ground; four legs, rear legs, flight"
+robot: a1
+feet: [FR, FL, RR, RL]
+start: {position: [0.0, 0.0, 0.27]}
+target: {position: [0.8, 0.0, 0.27]}
+schedule:
+  - {name: four_legs, feet: [FR, FL, RR, RL], knots: 25, duration: [0.3, 0.8], initial: 0.5}
+  - {name: rear_legs, feet: [RR, RL], knots: 15, duration: [0.15, 0.4], initial: 0.3}
+  - {name: flight, feet: [], knots: 20, duration: [0.2, 0.7], initial: 0.4}
+total_time: [0.6, 1.9]
+friction: 0.6
+normal_force: [5.0, 250.0]
+clearance: {body: 0.1, foot: 0.0}
+# Foot workspaces of eq. (2c), as in the shipped tasks: the foot under each hip at COM height
+# 0.27 m, radius 0.12 m.
+foot_workspaces:
+  - {foot: FR, center: [0.18, -0.13, -0.27], radius: 0.12}
+  - {foot: FL, center: [0.18, 0.13, -0.27], radius: 0.12}
+  - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
+  - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
+full_body:
+  pre_landing_knots: 10
