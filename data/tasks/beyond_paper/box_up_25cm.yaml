@@ -26,4 +26,9 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
+  # Planned at 85 % of the torque and 90 % of the speed limits: at the limits the plan left the
+  # feedback no authority and a payload or weaker motors felled it (benchmarks/RESULTS.md,
+  # "Robustness").
+  effort_fraction: 0.85
+  speed_fraction: 0.9
   pre_landing_knots: 10
