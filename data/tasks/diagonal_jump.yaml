@@ -20,7 +20,11 @@ schedule:
   - {name: rear_legs, feet: [RR, RL], knots: 15, duration: [0.15, 0.4], initial: 0.3}
   - {name: flight, feet: [], knots: 17, duration: [0.15, 0.5], initial: 0.3}
 total_time: [0.6, 1.8]
-friction: 0.6
+# Planned inside a cone of mu = 0.4, narrower than the nominal ground's 0.6, and at 85 % of the
+# torque and 90 % of the speed limits: at mu 0.6 to the edge of the cone the feet slipped in the
+# push on ground of mu 0.4-0.5, and at the limits a payload left the feedback no authority
+# (benchmarks/RESULTS.md, "Robustness").
+friction: 0.4
 normal_force: [5.0, 250.0]
 clearance: {body: 0.1, foot: 0.0}
 # Foot workspaces of eq. (2c), body frame relative to the COM: the foot contact point under each
@@ -32,4 +36,6 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
+  effort_fraction: 0.85
+  speed_fraction: 0.9
   pre_landing_knots: 10

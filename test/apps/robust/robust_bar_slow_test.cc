@@ -33,7 +33,7 @@ TEST_P(RobustBarSlowTest, LandsInNinetyPercentOfAHundredTrials) {
 
 INSTANTIATE_TEST_SUITE_P(Jumps, RobustBarSlowTest,
                          ::testing::Values("lateral_jump", "lateral_jump_down", "spin_jump_90",
-                                           "beyond_paper/forward_jump_30cm",
+                                           "diagonal_jump", "beyond_paper/forward_jump_30cm",
                                            "beyond_paper/spin_jump_135",
                                            "beyond_paper/diagonal_left_yaw45",
                                            "beyond_paper/lateral_jump_20cm"),
