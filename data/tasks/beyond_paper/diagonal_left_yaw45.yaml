@@ -12,7 +12,10 @@ schedule:
   - {name: rear_legs, feet: [RR, RL], knots: 15, duration: [0.15, 0.4], initial: 0.3}
   - {name: flight, feet: [], knots: 17, duration: [0.15, 0.5], initial: 0.3}
 total_time: [0.6, 1.8]
-friction: 0.6
+# Planned inside a cone of mu = 0.4, the least friction it should land on, and at 85 % of the
+# torque and 90 % of the speed limits, so that slippery ground and a payload leave the feedback
+# room (benchmarks/RESULTS.md, "Robustness").
+friction: 0.4
 normal_force: [5.0, 250.0]
 clearance: {body: 0.1, foot: 0.0}
 # Foot workspaces of eq. (2c), as in the shipped tasks: the foot under each hip at COM height
@@ -23,4 +26,6 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
+  effort_fraction: 0.85
+  speed_fraction: 0.9
   pre_landing_knots: 10
