@@ -11,6 +11,9 @@ schedule:
   - {name: flight, feet: [], knots: 12, duration: [0.12, 0.5], initial: 0.25}
 total_time: [0.45, 1.2]
 friction: 0.6
+# Like the paper's lateral jumps, the SRB cost weighs the touchdown's sideways speed
+# (benchmarks/RESULTS.md, "Robustness").
+weights: {touchdown_velocity: 0.5}
 normal_force: [5.0, 250.0]
 clearance: {body: 0.1, foot: 0.0}
 # Foot workspaces of eq. (2c), as in the shipped tasks: the foot under each hip at COM height
