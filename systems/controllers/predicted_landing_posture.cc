@@ -16,7 +16,7 @@ namespace {
 
 // Discrete state groups.
 constexpr int kCorrection = 0;  // [Δq_j (num_joints); Δp_f (3·num_feet)]
-constexpr int kFrozen = 1;      // [1 once a foot touched down after T_posing, blend of the target]
+constexpr int kFrozen = 1;      // [1 once a foot touched down after T_posing]
 constexpr int kTarget = 2;      // [computed flag; Δq_j; Δp_f]: the full correction, from T_posing
 
 void RequirePostureSetting(bool ok, const std::string& what) {
@@ -186,7 +186,7 @@ void PredictedLandingPosture::Update(const Context& context, DiscreteValues* nex
     }
     legs.Update(w.q_ik);
   }
-  if (!w.q_ik.allFinite()) return;  // keep the last correction
+  if (!w.q_ik.allFinite()) return;  // not computed: tried again at the next tick
 
   target[0] = 1.0;
   target.segment(1, nj) = w.q_ik.tail(nj) - q_plan.tail(nj);

@@ -35,7 +35,7 @@ struct PredictedLandingPostureParameters {
 /// holds the legs in its landing configuration q_N from T_posing on; this block moves each foot to
 /// where it should be given the measured flight instead of the planned one.
 ///
-/// Each tick from T_posing until a foot touches down, from the sensed state:
+/// At the first tick from T_posing with no foot in contact, from the sensed state:
 /// - the whole-body COM c and its velocity ċ (centroidal momentum / mass), world;
 /// - the time to touchdown τ: the COM falls ballistically, c_z + ċ_z τ − g τ²/2 = c_N,z (the
 ///   plan's touchdown COM height; the surface is taken where the plan has it);
@@ -50,7 +50,10 @@ struct PredictedLandingPostureParameters {
 /// So a body that is tilted, turned, fast or late at touchdown meets the ground with its feet
 /// where the plan meant them relative to the COM and level with the surface; a flight that follows
 /// the plan leaves the plan's posture unchanged. The correction (joint angles and foot positions)
-/// is blended in over ramp_time and frozen at the first touchdown after T_posing.
+/// is computed once and blended in over ramp_time, and the blend is frozen at the first touchdown
+/// after T_posing. Once: the flight is ballistic from T_posing, so later ticks would add only the
+/// attitude the legs' own swing turns (the trunk's roll inertia is small beside the legs'), and
+/// chasing it rolled the body ±20° (benchmarks/RESULTS.md, "Robustness").
 ///
 /// Ports: inputs `joint_plan` (abstract opt::JointPlan), `state` (vector, nq + nv: the sensed
 /// [q; v]), `contact` (vector, num_feet: the ContactDetector's), `q_des` (vector, num_joints) and
