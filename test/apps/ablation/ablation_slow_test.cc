@@ -16,7 +16,11 @@ namespace caper::ablation {
 namespace {
 
 TEST(AblationSlowTest, ForwardJumpManualFlightSaturatesLonger) {
-  const opt::JumpTask task = opt::LoadTask("forward_jump");
+  opt::JumpTask task = opt::LoadTask("forward_jump");
+  // Figs. 4-5 compare at the actuator limits: the shipped task's friction and limit margins off.
+  task.friction = 0.6;
+  task.full_body.effort_fraction = 1.0;
+  task.full_body.speed_fraction = 1.0;
   const AblationOptions options;
   const opt::SrbPlan optimal = opt::SolveSrbTiming(task);
   ASSERT_TRUE(optimal.ok());
