@@ -11,7 +11,9 @@ schedule:
   - {name: four_legs, feet: [FR, FL, RR, RL], knots: 28, duration: [0.3, 0.8], initial: 0.5}
   - {name: flight, feet: [], knots: 22, duration: [0.15, 0.7], initial: 0.4}
 total_time: [0.5, 1.5]
-friction: 0.6
+# Planned inside a cone of mu = 0.4, the least friction it should land on (benchmarks/
+# RESULTS.md, "Robustness"); the effort and speed margins of other tasks left no nominal landing.
+friction: 0.4
 normal_force: [5.0, 250.0]
 clearance: {body: 0.1, foot: 0.0}
 # Foot workspaces of eq. (2c), as in the shipped tasks: the foot under each hip at COM height
