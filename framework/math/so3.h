@@ -298,6 +298,9 @@ Matrix3<double> ProjectToRotation(const Matrix3<double>& M);
 /// 0 for a rotation (up to round-off). `double` only.
 double OrthogonalityError(const Matrix3<double>& M);
 
+/// An angle (rad) wrapped into [−π, π]: the difference of two headings as a turn.
+inline double WrapToPi(double angle) { return std::remainder(angle, 2.0 * std::numbers::pi); }
+
 /// Heading of a body-to-world rotation: the world-z angle of the body x axis, atan2(R₁₀, R₀₀)
 /// in (−π, π] (rad).
 inline double Heading(const Eigen::Matrix3d& rotation) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -22,8 +21,6 @@ constexpr int kTarget = 2;      // [computed flag; Δq_j; Δp_f]: the full corre
 void RequirePostureSetting(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("PredictedLandingPosture: " + what);
 }
-
-double WrapToPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
 
@@ -55,7 +52,7 @@ PredictedLandingPosture::PredictedLandingPosture(
                           "the leg of '" + legs_.foot_frame(i) + "' has " +
                               std::to_string(legs_.leg_joints(i).size()) + " joints, not 3");
   }
-  for (int i = 1; i < model.njoints; ++i) mass_ += model.inertia[i].mass();
+  mass_ = model.TotalMass();
 
   const int nj = legs_.num_joints(), nf = legs_.num_feet();
   const int nq = legs_.layout().num_positions;
@@ -153,10 +150,10 @@ void PredictedLandingPosture::Update(const Context& context, DiscreteValues* nex
   const Eigen::Matrix3d rotation_touchdown = math::Exp(Eigen::Vector3d(tau * omega)) * rotation;
   const Eigen::Vector3d base_touchdown =
       com_touchdown + rotation_touchdown * rotation.transpose() * (base - com);
-  const Eigen::Matrix3d turn =
-      Eigen::AngleAxisd(WrapToPi(math::Heading(rotation_touchdown) - math::Heading(plan_rotation)),
-                        Eigen::Vector3d::UnitZ())
-          .toRotationMatrix();
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(math::WrapToPi(math::Heading(rotation_touchdown) -
+                                                                math::Heading(plan_rotation)),
+                                                 Eigen::Vector3d::UnitZ())
+                                   .toRotationMatrix();
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   shift.head<2>() = p.velocity_gain * (com_velocity - plan_com_velocity).head<2>();
   if (shift.norm() > p.max_foot_shift) shift *= p.max_foot_shift / shift.norm();

@@ -20,8 +20,6 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 double TiltDeg(const Eigen::Matrix3d& rotation) { return math::Tilt(rotation) * kDeg; }
 
-double WrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
-
 // The verdict: the first of the success criteria the landing fails, if any.
 JumpOutcome Judge(JumpOutcome out, const JumpSimulationOptions& options) {
   if (out.touchdown_time_s < 0.0) {
@@ -208,7 +206,7 @@ JumpSimulationResult JumpSimulation::Run(const Eigen::Isometry3d& initial_offset
   const Eigen::Vector3d com = multibody::CenterOfMass(p.plant->model(), data, q);
   const Eigen::Matrix3d rotation = math::QuaternionToRotation(q.segment<4>(3));
   out.final_position_error_m = (com - task.target_position).norm();
-  out.final_yaw_error_deg = std::abs(WrapAngle(math::Heading(rotation) - setpoint.yaw)) * kDeg;
+  out.final_yaw_error_deg = std::abs(math::WrapToPi(math::Heading(rotation) - setpoint.yaw)) * kDeg;
   out.final_tilt_deg = TiltDeg(rotation);
 
   JumpSimulationResult result;
