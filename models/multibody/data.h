@@ -54,6 +54,9 @@ class DataTpl {
   // Centroidal momentum [linear; angular about the CoM] (world-aligned) and its matrix (6 x nv).
   Vector6<T> hg;
   Matrix6X<T> Ag;
+
+  // A frame Jacobian (6 x nv): the workspace of the algorithms that need one (leg IK).
+  Matrix6X<T> J;
 };
 
 using Data = DataTpl<double>;
@@ -87,7 +90,8 @@ DataTpl<T>::DataTpl(const Model& model)
       subtree_mass(model.njoints, T(0)),
       subtree_first_moment(model.njoints, Vector3<T>::Zero()),
       hg(Vector6<T>::Zero()),
-      Ag(Matrix6X<T>::Zero(6, model.nv)) {
+      Ag(Matrix6X<T>::Zero(6, model.nv)),
+      J(Matrix6X<T>::Zero(6, model.nv)) {
   I_body.reserve(model.njoints);
   for (int i = 0; i < model.njoints; ++i) {
     I_body.push_back(model.inertia[i].template cast<T>().Matrix());

@@ -44,7 +44,7 @@ LegIkResult SolveLegInverseKinematics(const Model& model, Data& data, int foot_f
     throw std::invalid_argument("SolveLegInverseKinematics: q must have size nq = " +
                                 std::to_string(model.nq));
   }
-  Matrix6X<double> jacobian(6, model.nv);
+  Matrix6X<double>& jacobian = data.J;
   const auto foot_position = [&]() -> Eigen::Vector3d {
     ForwardKinematics(model, data, *q);
     return UpdateFramePlacement(model, data, foot_frame).translation();

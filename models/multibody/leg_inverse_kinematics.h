@@ -35,11 +35,11 @@ struct LegIkResult {
 /// columns (partial-pivot LU), and clamps every leg coordinate to the model's position limits; it
 /// stops once |error| < tolerance or after max_iterations steps. Every other coordinate of q is
 /// untouched. On return `data` holds ForwardKinematics and F's placement at the returned q.
-/// Allocates a 6 × nv Jacobian per call (a planning-time function, not for a control loop).
-/// Used by the full-body optimization's initial guess, the FullBodyPlanner's Remark 4 extension
-/// and the SRB + kinematics baseline (apps/ablation), so all of them move a leg the same way.
-/// Throws std::invalid_argument if `foot_frame` is not a frame of the model, its leg is not exactly
-/// 3 joints of one coordinate each, or q is not of size nq.
+/// Does not allocate (data.J holds the frame Jacobian).
+/// Used by the full-body optimization's initial guess, the FullBodyPlanner's Remark 4 extension,
+/// the PredictedLandingPosture block and the SRB + kinematics baseline (apps/ablation), so all of
+/// them move a leg the same way. Throws std::invalid_argument if `foot_frame` is not a frame of the
+/// model, its leg is not exactly 3 joints of one coordinate each, or q is not of size nq.
 LegIkResult SolveLegInverseKinematics(const Model& model, Data& data, int foot_frame,
                                       const Eigen::Vector3d& target, Eigen::VectorXd* q,
                                       const LegIkOptions& options = {});

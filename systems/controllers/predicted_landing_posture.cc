@@ -4,11 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/LU>
-
 #include "framework/math/so3.h"
 #include "models/multibody/centroidal.h"
 #include "models/multibody/data.h"
+#include "models/multibody/leg_inverse_kinematics.h"
 
 namespace caper {
 namespace {
@@ -53,6 +52,9 @@ PredictedLandingPosture::PredictedLandingPosture(
                               std::to_string(legs_.leg_joints(i).size()) + " joints, not 3");
   }
   mass_ = model.TotalMass();
+  for (int i = 0; i < legs_.num_feet(); ++i) {
+    foot_frames_.push_back(legs_.model().FrameIndex(legs_.foot_frame(i)));
+  }
 
   const int nj = legs_.num_joints(), nf = legs_.num_feet();
   const int nq = legs_.layout().num_positions;
@@ -167,22 +169,17 @@ void PredictedLandingPosture::Update(const Context& context, DiscreteValues* nex
     }
   }
 
-  // Each leg's joint angles for its target: Newton from the plan's posture, within the limits.
+  // Each leg's joint angles for its target: the planners' leg IK from the plan's posture, within
+  // the limits, with the base at the identity (the world is then the base frame).
   w.q_ik = q_plan;
-  for (int iteration = 0; iteration < p.ik_iterations; ++iteration) {
-    for (int i = 0; i < nf; ++i) {
-      const Eigen::Matrix3d jacobian = legs.jacobian(i);
-      const Eigen::Vector3d step =
-          jacobian.partialPivLu().solve(w.targets[i] - legs.foot_position(i));
-      const std::vector<int>& joints = legs.leg_joints(i);
-      for (int k = 0; k < 3; ++k) {
-        const int index = layout.joint_position_offset + joints[k];
-        w.q_ik[index] = std::clamp(w.q_ik[index] + step[k], model.lower_position_limit[index],
-                                   model.upper_position_limit[index]);
-      }
-    }
-    legs.Update(w.q_ik);
+  w.q_ik.head<7>() << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0;
+  multibody::LegIkOptions ik;
+  ik.max_iterations = p.ik_iterations;
+  for (int i = 0; i < nf; ++i) {
+    multibody::SolveLegInverseKinematics(model, w.data, foot_frames_[i],
+                                         legs.hip_position(i) + w.targets[i], &w.q_ik, ik);
   }
+  legs.Update(w.q_ik);
   if (!w.q_ik.allFinite()) return;  // not computed: tried again at the next tick
 
   target[0] = 1.0;

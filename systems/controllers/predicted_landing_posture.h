@@ -23,9 +23,9 @@ struct PredictedLandingPostureParameters {
   /// The correction is blended in over this time after T_posing (s), so that the joint PD sees
   /// no step.
   double ramp_time = 0.08;
-  /// Newton steps of each leg's inverse kinematics per tick (warm-started from the plan's
-  /// posture).
-  int ik_iterations = 4;
+  /// The most Newton steps of each leg's inverse kinematics (multibody::SolveLegInverseKinematics,
+  /// from the plan's posture).
+  int ik_iterations = 20;
   /// Place the feet level with the surface for the predicted touchdown attitude (else only the
   /// capture shift is applied to the plan's feet, in the body frame).
   bool level_feet = true;
@@ -46,7 +46,7 @@ struct PredictedLandingPostureParameters {
 ///   s = clamp(k_v (ċ_td − ċ_N)_xy, max_foot_shift):   f_i = c_td + Rz(Δψ) d_i + s;
 /// - the foot relative to its hip in the predicted base frame,
 ///   r_i = R_tdᵀ (f_i − p_td) − hip_i with p_td = c_td + R_td Rᵀ (p − c), and the leg's joint
-///   angles for r_i by Newton steps on the leg Jacobian from q_N, clamped to the joint limits.
+///   angles for r_i by the leg IK (Newton steps from q_N within the joint limits).
 /// So a body that is tilted, turned, fast or late at touchdown meets the ground with its feet
 /// where the plan meant them relative to the COM and level with the surface; a flight that follows
 /// the plan leaves the plan's posture unchanged. The correction (joint angles and foot positions)
@@ -80,6 +80,7 @@ class PredictedLandingPosture final : public LeafSystem {
   PredictedLandingPostureParameters parameters_;
   LegKinematics legs_;
   double mass_ = 0.0;
+  std::vector<int> foot_frames_;  // the model's frame index of each foot
   int workspace_ = -1;
 };
 
