@@ -79,8 +79,13 @@ int Run(const RobustArguments& a) {
     for (const auto& [reason, count] : result.failures) {
       std::printf("  %s: %d\n", reason.c_str(), count);
     }
-    std::printf("median COM error %.3f m; %d trials in %.1f s on %d threads\n",
-                result.final_position_error_m.median, a.trials, result.wall_time_s, result.jobs);
+    double simulated_s = 0.0;
+    for (const robust::TrialResult& t : result.trials) simulated_s += t.outcome.simulated_time_s;
+    std::printf(
+        "median COM error %.3f m; %d trials (%.0f s simulated) in %.1f s on %d threads, %.1fx "
+        "real time per thread\n",
+        result.final_position_error_m.median, a.trials, simulated_s, result.wall_time_s,
+        result.jobs, simulated_s / (result.wall_time_s * result.jobs));
     std::printf("results in %s/ (robust.json, trials.csv, report.html, worst/)\n", dir.c_str());
   }
   int errors = 0;

@@ -42,6 +42,11 @@ class SundialsWorkspace {
     }
     Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y), x.size()) = x;
   }
+  /// Whether the solver's state vector holds exactly x.
+  bool HoldsState(const Eigen::VectorXd& x) const {
+    return y != nullptr && N_VGetLength_Serial(y) == x.size() &&
+           Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), x.size()) == x;
+  }
   void GetState(Eigen::VectorXd* x) const {
     *x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), N_VGetLength_Serial(y));
   }

@@ -64,12 +64,22 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
         data.pA[p] += data.liMi[i].ActForce(pa);
       }
     } else {
-      const Vector6<T> s = JointAxisMotion(model, i).template cast<T>();
-      const Vector6<T> ucol = data.IA[i] * s;
+      // U = IA S, D = S^T U, u = tau - S^T pA: on a principal axis S picks a column and an entry.
+      const int axis = JointAxisIndex(model, i);
+      Vector6<T> ucol;
+      T u;
+      if (axis >= 0) {
+        ucol = data.IA[i].col(axis);
+        u = tau[iv] - data.pA[i][axis];
+      } else {
+        const Vector6<T> s = JointAxisMotion(model, i).template cast<T>();
+        ucol = data.IA[i] * s;
+        u = tau[iv] - s.dot(data.pA[i]);
+      }
       data.U[i].col(0) = ucol;
-      const T dinv = T(1) / s.dot(ucol);
+      const T dinv = T(1) / (axis >= 0 ? ucol[axis]
+                                       : JointAxisMotion(model, i).template cast<T>().dot(ucol));
       data.Dinv[i](0, 0) = dinv;
-      const T u = tau[iv] - s.dot(data.pA[i]);
       data.u[i][0] = u;
       if (p > 0) {
         const Matrix6<T> ia = data.IA[i] - (ucol * dinv) * ucol.transpose();
@@ -93,7 +103,12 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
     } else {
       const T qdd = data.Dinv[i](0, 0) * (data.u[i][0] - data.U[i].col(0).dot(acc));
       data.ddq[iv] = qdd;
-      acc += JointAxisMotion(model, i).template cast<T>() * qdd;
+      const int axis = JointAxisIndex(model, i);
+      if (axis >= 0) {
+        acc[axis] += qdd;
+      } else {
+        acc += JointAxisMotion(model, i).template cast<T>() * qdd;
+      }
     }
     data.a_gf[i] = acc;
   }

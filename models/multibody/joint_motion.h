@@ -50,6 +50,14 @@ inline Vector6<double> JointAxisMotion(const Model& model, int i) {
   return s;
 }
 
+/// For a 1-dof joint on +x, +y or +z (Model::principal_axis), the index of the single non-zero
+/// (unit) entry of S: S^T f = f[index], U = IA S = column `index` of IA. Else -1.
+inline int JointAxisIndex(const Model& model, int i) {
+  const int k = model.principal_axis[i];
+  if (k < 0 || model.nv_joint[i] != 1) return -1;
+  return model.joint_type[i] == JointType::kPrismatic ? k : 3 + k;
+}
+
 /// liMi for joint i at configuration q.
 template <typename T>
 SE3Tpl<T> JointPlacement(const Model& model, int i, const VectorX<T>& q) {

@@ -53,14 +53,14 @@ TEST(FixedStepOrder, RalstonIsSecondOrderKnothWolkeThirdAndBothRk4sFourth) {
                               ArkodeIntegrator::kClassicalRk4);
   Rk4Integrator rk4(s);
   EXPECT_NEAR(OscillatorError(&arkode_rk4), OscillatorError(&rk4), 1e-12);
-  // Four evaluations a step (the fifth stage is the next step's first), and one to start.
+  // Four evaluations a step, and one to start.
   EXPECT_EQ(arkode_rk4.statistics().derivative_evaluations, 4 * 200 + 1);
 }
 
 // A restart after the derivative function changed (an input stepped, the state did not): every
 // method must integrate the new function from the restart on. ẋ = u with u = 1 on [0, 1] and
-// u = 2 after: x(2) = 3 exactly for any Runge-Kutta method (the fixed-step Ralston skips the
-// restart: it evaluates f afresh at every step's start anyway).
+// u = 2 after: x(2) = 3 exactly for any Runge-Kutta method (a fixed-step method restarts nothing:
+// it evaluates f afresh at every step's start anyway).
 TEST(FixedStepOrder, ARestartAfterAnInputStepIntegratesTheNewInput) {
   for (const int table : {ArkodeIntegrator::kRalston, ArkodeIntegrator::kClassicalRk4,
                           static_cast<int>(ARKODE_KNOTH_WOLKE_3_3)}) {
@@ -84,19 +84,46 @@ TEST(FixedStepOrder, ARestartAfterAnInputStepIntegratesTheNewInput) {
   }
 }
 
-// An explicit table with c_s = 1 that is not first-same-as-last: the SUNDIALS of Debian 12 would
-// reuse its last stage wrongly (LLNL/sundials issue 311), so it is refused with the reason.
-TEST(FixedStepOrder, ATableSundialsWouldMistakeForFsalIsRefused) {
-  IntegratorSettings s;
-  s.fixed_step = 0.01;
-  ArkodeIntegrator heun(s, ArkodeIntegrator::Method::kExplicit, ARKODE_HEUN_EULER_2_1_2);
+// An explicit table with c_s = 1 that is not first-same-as-last: with error control (ERKStep) the
+// SUNDIALS of Debian 12 would reuse its last stage wrongly (LLNL/sundials issue 311), so it is
+// refused with the reason; at a fixed step (ARKStep, every stage evaluated afresh) it keeps its
+// order.
+TEST(FixedStepOrder, ATableSundialsWouldMistakeForFsalIsRefusedWithErrorControlOnly) {
+  ArkodeIntegrator adaptive({}, ArkodeIntegrator::Method::kExplicit, ARKODE_HEUN_EULER_2_1_2);
 #if SUNDIALS_VERSION_MAJOR == 6 && SUNDIALS_VERSION_MINOR < 6
-  EXPECT_THAT([&] { OscillatorError(&heun); },
+  EXPECT_THAT([&] { OscillatorError(&adaptive); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   ::testing::HasSubstr("LLNL/sundials issue 311")));
 #else
-  EXPECT_NO_THROW(OscillatorError(&heun));
+  EXPECT_NO_THROW(OscillatorError(&adaptive));
 #endif
+  EXPECT_NEAR(ObservedOrder([](IntegratorSettings s) {
+                return std::make_unique<ArkodeIntegrator>(s, ArkodeIntegrator::Method::kExplicit,
+                                                          ARKODE_HEUN_EULER_2_1_2);
+              }),
+              2.0, 0.1);
+}
+
+// A fixed-step explicit step costs exactly its stages, and a restart with the state unchanged
+// (only the derivative function changed) costs nothing.
+TEST(FixedStepOrder, AFixedStepCostsItsStagesAndAnInputChangeNoRestart) {
+  IntegratorSettings s;
+  s.fixed_step = 0.1;
+  ArkodeIntegrator ralston(s, ArkodeIntegrator::Method::kExplicit, ArkodeIntegrator::kRalston);
+  ralston.Initialize([](double, const Eigen::Ref<const Eigen::VectorXd>& x,
+                        Eigen::Ref<Eigen::VectorXd> xdot) { xdot = -x; },
+                     0.0, Eigen::VectorXd::Ones(1));
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(1);
+  for (int k = 1; k <= 10; ++k) {
+    ralston.IntegrateTo(0.1 * k, &x);
+    ralston.Reinitialize(0.1 * k, x);
+  }
+  EXPECT_EQ(ralston.statistics().derivative_evaluations, 1 + 2 * 10);
+  // A changed state does restart (one evaluation at the new state).
+  x[0] = 2.0;
+  ralston.Reinitialize(1.0, x);
+  ralston.IntegrateTo(1.1, &x);
+  EXPECT_EQ(ralston.statistics().derivative_evaluations, 1 + 2 * 10 + 1 + 2);
 }
 
 }  // namespace
