@@ -84,7 +84,12 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
       if (p > 0) {
         const Matrix6<T> ia = data.IA[i] - (ucol * dinv) * ucol.transpose();
         const Vector6<T> pa = data.pA[i] + ia * data.c[i] + ucol * (dinv * u);
-        data.liMi[i].AddActInertiaMatrix(ia, &data.IA[p]);
+        const int rotation_axis = JointRotationAxis(model, i);
+        if (rotation_axis >= 0) {
+          data.liMi[i].AddActInertiaMatrixAboutAxis(rotation_axis, ia, &data.IA[p]);
+        } else {
+          data.liMi[i].AddActInertiaMatrix(ia, &data.IA[p]);
+        }
         data.pA[p] += data.liMi[i].ActForce(pa);
       }
     }

@@ -58,6 +58,15 @@ inline int JointAxisIndex(const Model& model, int i) {
   return model.joint_type[i] == JointType::kPrismatic ? k : 3 + k;
 }
 
+/// k (0, 1, 2) when joint i's liMi rotation is a rotation about +e_k (a revolute joint on a
+/// principal axis whose placement does not rotate), else -1.
+inline int JointRotationAxis(const Model& model, int i) {
+  const JointType type = model.joint_type[i];
+  if (type != JointType::kRevolute && type != JointType::kContinuous) return -1;
+  const int k = model.principal_axis[i];
+  return k >= 0 && model.joint_placement[i].rotation() == Eigen::Matrix3d::Identity() ? k : -1;
+}
+
 /// liMi for joint i at configuration q.
 template <typename T>
 SE3Tpl<T> JointPlacement(const Model& model, int i, const VectorX<T>& q) {

@@ -107,16 +107,67 @@ class SE3Tpl {
   }
 
   /// *out += ActInertiaMatrix(m) for a symmetric m (an inertia), without the temporaries: the
-  /// three rotated blocks, then the shift by p as cross products with p (P X = p × columns of X)
-  /// instead of products with the skew matrix. (Rotating the blocks by mixing two rows and
-  /// columns, for a joint on a principal axis, measured no fewer instructions than Eigen's
-  /// unrolled 3x3 products.)
+  /// three rotated blocks, then the shift by p as cross products with p instead of products with
+  /// the skew matrix.
   void AddActInertiaMatrix(const Matrix6<T>& m, Matrix6<T>* out) const {
     const Matrix3<T>& r = rotation_;
+    AddShiftedInertiaMatrix(Matrix3<T>(r * m.template topLeftCorner<3, 3>() * r.transpose()),
+                            Matrix3<T>(r * m.template topRightCorner<3, 3>() * r.transpose()),
+                            Matrix3<T>(r * m.template bottomRightCorner<3, 3>() * r.transpose()),
+                            out);
+  }
+
+  /// AddActInertiaMatrix for a rotation about the principal axis k (0, 1, 2: x, y, z; the
+  /// caller's precondition, e.g. a revolute joint on +x, +y or +z with no rotation in its
+  /// placement): R = Rot_k(θ) only mixes the two coordinates orthogonal to k, so R M Rᵀ is
+  /// plane rotations of two rows and two columns of each block instead of two 3x3 products
+  /// (benchmarks/RESULTS.md, "The plant and closed-loop simulation speed").
+  void AddActInertiaMatrixAboutAxis(int k, const Matrix6<T>& m, Matrix6<T>* out) const {
+    switch (k) {
+      case 0:
+        return AddActInertiaMatrixAboutAxis<0>(m, out);
+      case 1:
+        return AddActInertiaMatrixAboutAxis<1>(m, out);
+      default:
+        return AddActInertiaMatrixAboutAxis<2>(m, out);
+    }
+  }
+
+  template <typename U>
+  SE3Tpl<U> cast() const {
+    return SE3Tpl<U>(rotation_.template cast<U>(), translation_.template cast<U>());
+  }
+
+ private:
+  template <int K>
+  void AddActInertiaMatrixAboutAxis(const Matrix6<T>& m, Matrix6<T>* out) const {
+    constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
+    const T c = rotation_(a, a), s = rotation_(b, a);  // R e_a = c e_a + s e_b
+    // Rows, then columns: x_a' = c x_a − s x_b, x_b' = s x_a + c x_b, in both 3-blocks.
+    Matrix6<T> r = m;
+    for (int j = 0; j < 6; ++j) {
+      for (int o : {0, 3}) {
+        const T xa = r(o + a, j), xb = r(o + b, j);
+        r(o + a, j) = c * xa - s * xb;
+        r(o + b, j) = s * xa + c * xb;
+      }
+    }
+    for (int i = 0; i < 6; ++i) {
+      for (int o : {0, 3}) {
+        const T xa = r(i, o + a), xb = r(i, o + b);
+        r(i, o + a) = c * xa - s * xb;
+        r(i, o + b) = s * xa + c * xb;
+      }
+    }
+    AddShiftedInertiaMatrix(r.template topLeftCorner<3, 3>(), r.template topRightCorner<3, 3>(),
+                            r.template bottomRightCorner<3, 3>(), out);
+  }
+
+  // *out += T m Tᵀ with T = [[1, 0], [P, 1]], P = [p], for the rotated, symmetric m = [[a, b],
+  // [bᵀ, c]]: the shift by p as cross products with p (P X = p × columns of X).
+  void AddShiftedInertiaMatrix(const Matrix3<T>& a, const Matrix3<T>& b, const Matrix3<T>& c,
+                               Matrix6<T>* out) const {
     const Vector3<T>& p = translation_;
-    const Matrix3<T> a = r * m.template topLeftCorner<3, 3>() * r.transpose();
-    const Matrix3<T> b = r * m.template topRightCorner<3, 3>() * r.transpose();
-    const Matrix3<T> c = r * m.template bottomRightCorner<3, 3>() * r.transpose();
     Matrix3<T> pa, pb;
     for (int k = 0; k < 3; ++k) {
       pa.col(k) = p.cross(a.col(k));
@@ -132,11 +183,6 @@ class SE3Tpl {
     out->template topRightCorner<3, 3>() += top_right;
     out->template bottomLeftCorner<3, 3>() += top_right.transpose();
     out->template bottomRightCorner<3, 3>() += bottom_right;
-  }
-
-  template <typename U>
-  SE3Tpl<U> cast() const {
-    return SE3Tpl<U>(rotation_.template cast<U>(), translation_.template cast<U>());
   }
 
  private:

@@ -36,5 +36,23 @@ TEST(InertiaTransform, AddActInertiaMatrixAddsActInertiaMatrix) {
   }
 }
 
+// The plane-rotation form for a rotation about x, y or z gives the general transform.
+TEST(InertiaTransform, AboutAPrincipalAxisItAddsTheSameAsTheGeneralForm) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int k = 0; k < 3; ++k) {
+    for (int trial = 0; trial < 5; ++trial) {
+      const SE3 x(Eigen::AngleAxisd(u(rng), Eigen::Vector3d::Unit(k)).toRotationMatrix(),
+                  Eigen::Vector3d(u(rng), u(rng), u(rng)));
+      Matrix6<double> m = Matrix6<double>::Random();
+      m = m * m.transpose();
+      Matrix6<double> general = Matrix6<double>::Random(), about_axis = general;
+      x.AddActInertiaMatrix(m, &general);
+      x.AddActInertiaMatrixAboutAxis(k, m, &about_axis);
+      EXPECT_LT((about_axis - general).cwiseAbs().maxCoeff(), 1e-12) << "axis " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace caper::multibody
