@@ -6,6 +6,7 @@
 #include <string>
 
 #include "apps/ablation/ablation.h"
+#include "apps/caper/option_checks.h"
 #include "apps/caper/run_command.h"
 #include "apps/run_folder/jump_run.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
@@ -125,13 +126,15 @@ void AddAblateCommand(CLI::App& app) {
   command->add_option("task", a->task,
                       "A built-in task name or a YAML file (default per ablation)");
   command->add_option("--out", a->out, "Output folder (default: out/ablate_ABLATION_TASK)");
-  command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase");
+  command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase")
+      ->check(FiniteRange(0.01, 10.0));
   command
       ->add_option("--dt", a->dt,
                    "Full-body knot step in seconds for every phase (default 0: the task's)")
       ->check(KnotStepValidator());
   command->add_option("--max-solve-time", a->max_solve_time,
-                      "Wall-time limit of each full-body solve in seconds (default 600)");
+                      "Wall-time limit of each full-body solve in seconds (default 600)")
+      ->check(FiniteRange(0.001, 1e6));
   command->add_flag("--no-cache", a->no_cache, "Solve the standard plan again");
   command->add_flag("--json", a->json, "Print the table as JSON");
   command->callback([a]() {

@@ -30,6 +30,8 @@ struct ModelOptions {
   std::string q, v, tau;
 };
 
+constexpr double kMaxMagnitude = 1e6;
+
 // "1,2.5,-3" -> vector of `expected` entries; throws naming the option.
 Eigen::VectorXd ParseVector(const std::string& text, int expected, const std::string& option) {
   std::vector<double> values;
@@ -46,6 +48,10 @@ Eigen::VectorXd ParseVector(const std::string& text, int expected, const std::st
     while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
     if (used == 0 || used != item.size() || !std::isfinite(value)) {
       throw std::invalid_argument(option + ": '" + item + "' is not a number");
+    }
+    // Products of larger values overflow (a CoM of inf): no configuration or force is that big.
+    if (std::abs(value) > kMaxMagnitude) {
+      throw std::invalid_argument(option + ": '" + item + "' is beyond ±1e6");
     }
     values.push_back(value);
   }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "apps/caper/option_checks.h"
 #include "apps/run_folder/jump_run.h"
 #include "optimization/jump_task/jump_task_loader.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
@@ -94,7 +95,7 @@ void AddPlanCommand(CLI::App& app) {
   command->add_flag("--limited-memory", options->limited_memory,
                     "Use Ipopt's L-BFGS instead of the exact Hessian");
   command->add_option("--knot-scale", options->knot_scale, "Scale every phase's knot count")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteRange(0.01, 10.0));
   command->callback([options]() {
     const int code = RunGuarded("plan", [&] { return Run(*options); });
     if (code != 0) throw CLI::RuntimeError(code);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "apps/caper/option_checks.h"
 #include "report/report.h"
 #include "report/report_input_error.h"
 
@@ -58,7 +59,7 @@ void AddReportCommand(CLI::App& app) {
   command->add_option("--snapshots", options->snapshots, "Instants in plots/snapshots.png")
       ->check(CLI::Range(1, 30));
   command->add_option("--rate", options->rate_hz, "Replay frames per second of motion")
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(FiniteRange(1.0, 1000.0));
   command->callback([options]() {
     if (options->dir.empty()) {
       std::cerr << "caper report: missing DIR (usage: caper report DIR; see --help)\n";

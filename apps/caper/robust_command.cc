@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "apps/caper/option_checks.h"
 #include "apps/caper/run_command.h"
 #include "apps/robust/robust_run.h"
 #include "apps/run_folder/jump_run.h"
@@ -120,7 +121,7 @@ void AddRobustCommand(CLI::App& app) {
   command->add_flag("--landing-posture", a->landing_posture,
                     "Move the landing posture to the touchdown predicted from the flight");
   command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteRange(0.01, 10.0));
   command
       ->add_option("--dt", a->dt,
                    "Full-body knot step in seconds for every phase (default 0: the task's)")
@@ -128,7 +129,7 @@ void AddRobustCommand(CLI::App& app) {
   command
       ->add_option("--max-solve-time", a->max_solve_time,
                    "Wall-time limit of the full-body solve in seconds (default 600)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteRange(0.001, 1e6));
   command->callback([a]() {
     const int code = RunGuarded("robust", [&] { return Run(*a); });
     if (code != 0) throw CLI::RuntimeError(code);

@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "apps/caper/option_checks.h"
 #include "apps/run_folder/jump_run.h"
 #include "optimization/jump_task/jump_task_validator.h"
 #include "report/report.h"
@@ -46,11 +48,11 @@ void AddPlanningOptions(CLI::App* command, RunArguments* a) {
                    "Full-body knot step in seconds for every phase (default 0: the task's)")
       ->check(KnotStepValidator());
   command->add_option("--knot-scale", a->knot_scale, "Scale the SRB knots per phase")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteRange(0.01, 10.0));
   command
       ->add_option("--max-solve-time", a->max_solve_time,
                    "Wall-time limit of the full-body solve in seconds (default 600)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteRange(0.001, 1e6));
   command->add_flag("--no-report", a->no_report, "Do not write report.html and the PNGs");
 }
 
@@ -158,19 +160,6 @@ void Exit(int code) {
 
 }  // namespace
 
-CLI::Validator KnotStepValidator() {
-  return CLI::Validator(
-      [](const std::string& text) -> std::string {
-        double dt = -1.0;
-        if (!CLI::detail::lexical_cast(text, dt) || !(dt == 0.0 || opt::IsFullBodyKnotStep(dt))) {
-          return "Value " + text + " is neither 0 (the task's steps) nor in " +
-                 opt::FullBodyKnotStepRange();
-        }
-        return "";
-      },
-      "0 OR " + opt::FullBodyKnotStepRange());
-}
-
 void AddRunCommand(CLI::App& app) {
   auto a = std::make_shared<RunArguments>();
   CLI::App* command = app.add_subcommand(
@@ -195,7 +184,7 @@ void AddSimulateCommand(CLI::App& app) {
       ->required();
   command->add_flag("--json", a->json, "Print the summary as JSON");
   command->add_option("--friction", a->friction, "Ground friction coefficient of the plant")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteRange(1e-3, 100.0));
   std::string names;
   for (const PlantIntegrator kind : AllPlantIntegrators()) {
     names += (names.empty() ? "" : ", ") + PlantIntegratorName(kind) +

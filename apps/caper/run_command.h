@@ -9,10 +9,6 @@ namespace caper::cli {
 /// folder. Exit 0 when the jump succeeds, 1 when a solve or the landing fails, 2 on bad input.
 void AddRunCommand(CLI::App& app);
 
-/// The check of `--dt` (run, optimize, ablate): 0, the task's knot steps, or one step for every
-/// phase in [0.002, 0.05] s (the task file's full_body.dt range).
-CLI::Validator KnotStepValidator();
-
 /// `caper optimize TASK [--out DIR] [--json] [--dt S] [--knot-scale K] [--no-cache]`: both
 /// optimizations, no simulation. Exit 1 if one fails.
 void AddOptimizeCommand(CLI::App& app);

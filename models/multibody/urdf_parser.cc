@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -46,6 +47,16 @@ class Builder {
   Model Build() {
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
     if (!root) Fail("no root link");
+    // A URDF is a tree: a link that is the child of two joints closes a loop, which urdfdom
+    // accepts and the depth-first walk below would follow without end.
+    std::map<std::string, std::string> parent_joint;
+    for (const auto& [name, joint] : urdf_.joints_) {
+      const auto [it, first] = parent_joint.emplace(joint->child_link_name, name);
+      if (!first) {
+        Fail("link '" + joint->child_link_name + "' is the child of two joints ('" + it->second +
+             "' and '" + name + "'): a URDF must be a tree");
+      }
+    }
     model_.floating_base = options_.floating_base;
     if (options_.floating_base) {
       const int body = AddBody(0, options_.root_joint_name, root->name, JointType::kFree,
@@ -100,9 +111,26 @@ class Builder {
     }
     Eigen::Matrix3d inertia;
     inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (!(in.mass <= kMaxLinkMass)) {
+      std::ostringstream os;
+      os << "link '" << link.name << "': mass " << in.mass << " kg is over the limit of "
+         << kMaxLinkMass << " kg";
+      Fail(os.str());
+    }
+    if (!inertia.allFinite()) Fail("link '" + link.name + "': inertia is not finite");
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
-    if (!inertia.allFinite() || !(eig.eigenvalues().minCoeff() > 0)) {
+    const Eigen::Vector3d moments = eig.eigenvalues();  // ascending
+    if (!(moments.minCoeff() > 0)) {
       Fail("link '" + link.name + "': inertia is not positive definite");
+    }
+    // A rigid body's principal moments satisfy the triangle inequality I3 <= I1 + I2 (equality
+    // for a flat body); allow URDF rounding of the printed values.
+    if (moments[2] > (moments[0] + moments[1]) * (1.0 + 1e-3) + 1e-12) {
+      std::ostringstream os;
+      os << "link '" << link.name << "': principal moments of inertia " << moments[0] << ", "
+         << moments[1] << ", " << moments[2]
+         << " break the triangle inequality (no rigid body has them)";
+      Fail(os.str());
     }
     const SE3 com_frame = link_in_body * ToSE3(in.origin);
     const Eigen::Matrix3d& r = com_frame.rotation();
@@ -214,6 +242,12 @@ class Builder {
         if (joint.limits->velocity > 0) m.velocity_limit[iv] = joint.limits->velocity;
         if (joint.limits->effort > 0) m.effort_limit[iv] = joint.limits->effort;
         if (joint.type != urdf::Joint::CONTINUOUS) {
+          if (!(joint.limits->lower <= joint.limits->upper)) {
+            std::ostringstream os;
+            os << "joint '" << joint.name << "': lower limit " << joint.limits->lower
+               << " is above the upper limit " << joint.limits->upper;
+            Fail(os.str());
+          }
           m.lower_position_limit[iq] = joint.limits->lower;
           m.upper_position_limit[iq] = joint.limits->upper;
         }
@@ -313,6 +347,9 @@ std::vector<XmlJoint> ScanJoints(const std::string& xml, const std::string& sour
       joints.push_back(joint);
     }
     if (!self_closing) open.push_back(name);
+    if (open.size() > kMaxXmlDepth) {
+      fail(tag_start, "elements nested deeper than " + std::to_string(kMaxXmlDepth));
+    }
   }
   if (!open.empty()) fail(xml.size(), "unclosed <" + open.back() + ">");
   if (!seen_root) fail(0, "no root element");
@@ -358,6 +395,12 @@ Model ModelFromUrdfString(const std::string& xml, const UrdfOptions& options) {
 }
 
 Model ModelFromUrdfFile(const std::string& path, const UrdfOptions& options) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxUrdfBytes) {
+    throw std::runtime_error(path + ": the URDF has " + std::to_string(bytes) +
+                             " bytes, over the limit of " + std::to_string(kMaxUrdfBytes));
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   std::stringstream buffer;

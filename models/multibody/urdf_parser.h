@@ -19,14 +19,22 @@
 // Errors (std::runtime_error, one line starting with the source name, i.e. the file path or
 // options.source_name for strings): unreadable file, malformed XML (with the line), invalid URDF
 // (urdfdom's reason), an unknown or unsupported joint type, a moving body with no mass (no
-// inertial on it or on links fixed to it), a mass <= 0, an inertia that is not positive definite,
-// a zero joint axis.
+// inertial on it or on links fixed to it), a mass <= 0 or over kMaxLinkMass, an inertia that is
+// not positive definite or whose principal moments break the triangle inequality, a joint whose
+// lower limit is above its upper one, a zero joint axis, a link that is the child of two joints
+// (a loop), and inputs over the size limits below (checked before the XML is parsed).
 
+#include <cstdint>
 #include <string>
 
 #include "models/multibody/model.h"
 
 namespace caper::multibody {
+
+/// Limits no robot file comes near: its size, how deep its elements nest, a link's mass.
+inline constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
+inline constexpr std::size_t kMaxXmlDepth = 100;
+inline constexpr double kMaxLinkMass = 1e6;  // kg
 
 struct UrdfOptions {
   bool floating_base = true;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -97,7 +98,27 @@ class Reader {
 
   const YAML::Node& Sequence(const YAML::Node& node, const std::string& path) const {
     if (!node.IsSequence()) Fail(node.Mark(), path, "expected a list");
+    if (node.size() > static_cast<size_t>(kMaxListLength)) {
+      Fail(node.Mark(), path,
+           "a list of " + std::to_string(node.size()) + " items, over the limit of " +
+               std::to_string(kMaxListLength));
+    }
     return node;
+  }
+
+  // Every mapping in the tree under `node` has distinct keys (yaml-cpp keeps both entries of a
+  // repeated key, and a lookup finds the first: the second would be ignored without a word).
+  void ExpectDistinctKeys(const YAML::Node& node, const std::string& path) const {
+    if (node.IsMap()) {
+      std::set<std::string> keys;
+      for (const auto& kv : node) {
+        const std::string key = kv.first.Scalar();
+        if (!keys.insert(key).second) Fail(kv.first.Mark(), Child(path, key), "key given twice");
+        ExpectDistinctKeys(kv.second, Child(path, key));
+      }
+    } else if (node.IsSequence()) {
+      for (size_t i = 0; i < node.size(); ++i) ExpectDistinctKeys(node[i], Item(path, i));
+    }
   }
 
   std::vector<double> Numbers(const YAML::Node& node, const std::string& path) const {
@@ -344,6 +365,7 @@ JumpTask ParseJumpTask(const std::string& yaml_text, const std::string& source_n
     if (mark.line < 0) mark.line = 0;
     reader.Fail(mark, "", "expected a mapping of task keys at the top level");
   }
+  reader.ExpectDistinctKeys(root, "");
   JumpTask task = ReadTask(reader, root);
   task.source = source_name;
   if (auto problem = FindJumpTaskProblem(task)) {
@@ -353,6 +375,12 @@ JumpTask ParseJumpTask(const std::string& yaml_text, const std::string& source_n
 }
 
 JumpTask LoadJumpTask(const std::string& path) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > static_cast<std::uintmax_t>(kMaxTaskFileBytes)) {
+    throw std::invalid_argument(path + ": the task file has " + std::to_string(bytes) +
+                                " bytes, over the limit of " + std::to_string(kMaxTaskFileBytes));
+  }
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open the task file");
   std::ostringstream text;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "framework/math/so3.h"
+#include "models/a1/a1_parameters.h"
 
 namespace caper::opt {
 namespace {
@@ -50,8 +51,14 @@ std::optional<JumpTaskProblem> CheckSchedule(const JumpTask& task) {
   for (size_t i = 0; i < task.phases.size(); ++i) {
     const ContactPhase& ph = task.phases[i];
     const std::string key = Indexed("schedule", i);
-    if (ph.knots < 1) {
-      return JumpTaskProblem{key + ".knots", "must be >= 1, got " + std::to_string(ph.knots)};
+    if (ph.knots < 1 || ph.knots > kMaxPhaseKnots) {
+      return JumpTaskProblem{key + ".knots", "must be in [1, " + std::to_string(kMaxPhaseKnots) +
+                                                 "], got " + std::to_string(ph.knots)};
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (task.phases[j].name == ph.name) {
+        return JumpTaskProblem{key + ".name", "phase '" + ph.name + "' is named twice"};
+      }
     }
     if (!(ph.min_duration > 0.0)) {
       return JumpTaskProblem{key + ".duration", "minimum must be > 0, got " + Num(ph.min_duration)};
@@ -83,8 +90,10 @@ std::optional<JumpTaskProblem> CheckSchedule(const JumpTask& task) {
     return JumpTaskProblem{Indexed("schedule", task.phases.size() - 1) + ".feet",
                            "the last phase must be a flight phase (no feet)"};
   }
-  if (!(task.min_total_time > 0.0) || !(task.min_total_time <= task.max_total_time)) {
-    return JumpTaskProblem{"total_time", "must be [min, max] with 0 < min <= max, got [" +
+  if (!(task.min_total_time > 0.0) || !(task.min_total_time <= task.max_total_time) ||
+      !(task.max_total_time <= kMaxTotalTime)) {
+    return JumpTaskProblem{"total_time", "must be [min, max] with 0 < min <= max <= " +
+                                             Num(kMaxTotalTime) + ", got [" +
                                              Num(task.min_total_time) + ", " +
                                              Num(task.max_total_time) + "]"};
   }
@@ -176,6 +185,18 @@ std::optional<JumpTaskProblem> CheckScalars(const JumpTask& task) {
                              "knot step " + Num(steps[i]) + " s of phase '" + phase +
                                  "' is not a multiple of the smallest, " + Num(finest) + " s"};
     }
+  }
+  // The pre-landing knots are among the plan's knot intervals, of which there are at most the
+  // phases' longest durations over their steps.
+  double max_intervals = 0.0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    max_intervals += std::ceil(task.phases[i].max_duration / steps[i]);
+  }
+  if (fb.pre_landing_knots >= max_intervals) {
+    return JumpTaskProblem{"full_body.pre_landing_knots",
+                           "must be below the plan's knot intervals (at most " +
+                               Num(max_intervals) + " at the longest phases), got " +
+                               std::to_string(fb.pre_landing_knots)};
   }
   return std::nullopt;
 }
@@ -307,11 +328,54 @@ std::vector<double> FullBodyKnotSteps(const JumpTask& task) {
   return steps;
 }
 
+const std::vector<KnownRobot>& KnownRobots() {
+  static const std::vector<KnownRobot> robots = [] {
+    const a1::A1Parameters a1;
+    KnownRobot robot{"a1", {}, a1::A1Parameters::kNumJoints};
+    for (const std::string_view leg : a1.leg_names) robot.feet.emplace_back(leg);
+    return std::vector<KnownRobot>{robot};
+  }();
+  return robots;
+}
+
 std::optional<JumpTaskProblem> FindJumpTaskProblem(const JumpTask& task) {
   if (task.name.empty()) return JumpTaskProblem{"name", "must not be empty"};
+  const bool plain_name =
+      task.name.size() <= 100 && task.name.front() != '.' &&
+      std::all_of(task.name.begin(), task.name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+  if (!plain_name) {
+    return JumpTaskProblem{"name", "'" + task.name +
+                                       "' must be a plain file name (letters, digits, _ - ., "
+                                       "not starting with '.', at most 100 characters)"};
+  }
+  const std::vector<KnownRobot>& robots = KnownRobots();
+  const auto robot = std::find_if(robots.begin(), robots.end(),
+                                  [&](const KnownRobot& r) { return r.name == task.robot; });
+  if (robot == robots.end()) {
+    std::string known;
+    for (const KnownRobot& r : robots) known += (known.empty() ? "" : ", ") + r.name;
+    return JumpTaskProblem{"robot", "unknown robot '" + task.robot + "' (known: " + known + ")"};
+  }
   if (task.feet.empty()) return JumpTaskProblem{"feet", "must name at least one foot"};
+  for (size_t i = 0; i < task.feet.size(); ++i) {
+    if (!Contains(robot->feet, task.feet[i])) {
+      std::string known;
+      for (const std::string& f : robot->feet) known += (known.empty() ? "" : ", ") + f;
+      return JumpTaskProblem{Indexed("feet", i), "'" + task.feet[i] + "' is not a foot of the " +
+                                                     robot->name + " (" + known + ")"};
+    }
+  }
   const std::string dup = Duplicate(task.feet);
   if (!dup.empty()) return JumpTaskProblem{"feet", "foot '" + dup + "' listed twice"};
+  const std::vector<double>& angles = task.full_body.final_joint_angles;
+  if (!angles.empty() && angles.size() != static_cast<size_t>(robot->actuated_joints)) {
+    return JumpTaskProblem{"full_body.final_joint_angles",
+                           "needs " + std::to_string(robot->actuated_joints) +
+                               " entries (the " + robot->name + "'s joints), got " +
+                               std::to_string(angles.size())};
+  }
   if (auto p = CheckSchedule(task)) return p;
   if (auto p = CheckScalars(task)) return p;
   if (auto p = CheckGeometry(task)) return p;

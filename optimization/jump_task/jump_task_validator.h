@@ -15,12 +15,30 @@ struct JumpTaskProblem {
   std::string message;
 };
 
-/// Checks what the optimizations assume of a task: positive knots and durations with consistent
+/// Checks what the optimizations assume of a task: a known robot and its feet, a name that is a
+/// plain file name (the default output folder is out/<name>), distinct phase names, positive knots
+/// and durations within the size limits below with consistent
 /// bounds, total-time bounds reachable by the phase bounds, stance feet among `feet`, a schedule
 /// that starts on the ground and ends in flight, μ > 0, ordered force bounds, boxes of positive
 /// size, COM heights above the clearance, and (when foot workspaces are given) the start feet over
 /// the surface under the start COM and the landing feet over the surface under the target COM.
 std::optional<JumpTaskProblem> FindJumpTaskProblem(const JumpTask& task);
+
+/// Size limits no real task comes near, checked before anything is allocated for it: a task file
+/// of at most kMaxTaskFileBytes, any list in it of at most kMaxListLength items, at most
+/// kMaxPhaseKnots SRB knots a phase and kMaxTotalTime s of jump.
+inline constexpr long kMaxTaskFileBytes = 1 << 20;
+inline constexpr int kMaxListLength = 1000;
+inline constexpr int kMaxPhaseKnots = 1000;
+inline constexpr double kMaxTotalTime = 10.0;
+
+/// The robots caper has a model of ("a1"), and of each its feet (leg names) and actuated joints.
+struct KnownRobot {
+  std::string name;
+  std::vector<std::string> feet;
+  int actuated_joints = 0;
+};
+const std::vector<KnownRobot>& KnownRobots();
 
 /// The full-body knot steps a task may ask for (full_body.dt, phase_dt), in s.
 inline constexpr double kMinFullBodyKnotStep = 0.002;

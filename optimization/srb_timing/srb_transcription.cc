@@ -13,6 +13,7 @@
 #include "optimization/srb_timing/srb_contact_functions.h"
 #include "optimization/srb_timing/srb_cost_functions.h"
 #include "optimization/srb_timing/srb_dynamics_functions.h"
+#include "optimization/jump_task/jump_task_validator.h"
 #include "optimization/srb_timing/wrench_sum_constraint.h"
 
 namespace caper::opt {
@@ -84,7 +85,13 @@ SrbTranscription::SrbTranscription(const JumpTask& task, const SrbTimingOptions&
       mask[it - feet_.begin()] = 1;
     }
     stance_.push_back(mask);
-    const int n = std::max(1, static_cast<int>(std::lround(options.knot_scale * phase.knots)));
+    const double scaled = std::round(options.knot_scale * phase.knots);
+    if (!(scaled <= kMaxPhaseKnots)) {
+      Fail(task, label + ": knot_scale " + std::to_string(options.knot_scale) + " makes " +
+                     std::to_string(scaled) + " knots, over the limit of " +
+                     std::to_string(kMaxPhaseKnots) + " a phase");
+    }
+    const int n = std::max(1, static_cast<int>(scaled));
     phase_knots_.push_back(n);
     for (int k = 0; k < n; ++k) interval_phase_.push_back(static_cast<int>(i));
   }

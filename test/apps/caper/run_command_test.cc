@@ -120,6 +120,19 @@ TEST(RunCommandErrorsTest, BadInputExitsTwoWithOneLine) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
 
+  // NaN, infinite and absurd numbers: CLI11's own range checks let NaN through.
+  for (const auto& [args, option] :
+       {std::pair{"run lateral_jump --max-solve-time nan", "--max-solve-time"},
+        std::pair{"run lateral_jump --knot-scale 1e9", "--knot-scale"},
+        std::pair{"robust lateral_jump --knot-scale inf", "--knot-scale"},
+        std::pair{"simulate /tmp --friction nan", "--friction"}}) {
+    r = RunCaper(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(r.err.rfind(std::string("caper: ") + option + ": ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("is not a number in"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+
   EXPECT_EQ(RunCaper("run --help").code, 0);  // help is not an error
 
   r = RunCaper("simulate /nonexistent/caper_run");

@@ -168,6 +168,8 @@ TEST(ModelCli, VectorOfTheWrongLength) {
   ExpectBadInput(testing::A1Path() + " --v 0", "--v: expected 18 values, got 1");
   ExpectBadInput(testing::A1Path() + " --fixed-base --tau 1,2", "--tau: expected 12 values, got 2");
   ExpectBadInput(testing::A1Path() + " --v 1,x", "--v: 'x' is not a number");
+  ExpectBadInput(testing::A1Path() + " --q 1e308,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0",
+                 "--q: '1e308' is beyond ±1e6");
 }
 
 TEST(ModelCli, QuaternionFarFromUnitNorm) {

@@ -162,6 +162,45 @@ TEST(UrdfParser, InertiaNotPositiveDefinite) {
             "test.urdf: link 'l': inertia is not positive definite");
 }
 
+TEST(UrdfParser, ImpossibleBodiesAndLimits) {
+  // Principal moments 1, 1, 3: no rigid body has I3 > I1 + I2.
+  EXPECT_EQ(ErrorOf(WithInertial(R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0"
+             iyy="1" iyz="0" izz="3"/></inertial>)"),
+                    false),
+            "test.urdf: link 'l': principal moments of inertia 1, 1, 3 break the triangle "
+            "inequality (no rigid body has them)");
+  // A flat plate (I3 = I1 + I2) and URDF rounding of it are physical.
+  EXPECT_EQ(ErrorOf(WithInertial(R"(<inertial><mass value="1"/><inertia ixx="0.2" ixy="0" ixz="0"
+             iyy="0.3" iyz="0" izz="0.5001"/></inertial>)"),
+                    false),
+            "no error");
+  EXPECT_EQ(ErrorOf(WithInertial(R"(<inertial><mass value="1e308"/><inertia ixx="1" ixy="0"
+             ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"),
+                    false),
+            "test.urdf: link 'l': mass 1e+308 kg is over the limit of 1e+06 kg");
+  std::string reversed = WithInertial(R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0"
+             ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)");
+  reversed.replace(reversed.find(R"(lower="-1" upper="1")"), 20, R"(lower="1" upper="-1")");
+  EXPECT_EQ(ErrorOf(reversed, false),
+            "test.urdf: joint 'j': lower limit 1 is above the upper limit -1");
+}
+
+// A joint closing a loop (a link with two parents) and elements nested without end are refused
+// before the model builder or the XML parser recurse on them.
+TEST(UrdfParser, LoopsAndDeepNestingAreRefused) {
+  std::string loop = kTwoLinks;
+  loop.insert(loop.find("</robot>"),
+              R"(<joint name="loop" type="revolute"><parent link="a"/><child link="b"/>
+    <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+)");
+  EXPECT_EQ(ErrorOf(loop), "test.urdf: link 'b' is the child of two joints ('loop' and "
+                           "'z_joint'): a URDF must be a tree");
+  std::string deep = "<robot name=\"r\">";
+  for (int i = 0; i < 100000; ++i) deep += "<a>";
+  EXPECT_EQ(ErrorOf(deep),
+            "test.urdf: malformed XML at line 1: elements nested deeper than 100");
+}
+
 TEST(UrdfParser, UnknownJointType) {
   EXPECT_EQ(ErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/>
     <joint name="j" type="ball"><parent link="a"/><child link="b"/></joint></robot>)"),

@@ -20,7 +20,7 @@ constexpr double kPi = std::numbers::pi;
 const char* const kValid =
     "name: hop\n"                                                                            // 1
     "description: a small hop\n"                                                             // 2
-    "feet: [L, R]\n"                                                                         // 3
+    "feet: [FL, FR]\n"                                                                         // 3
     "start: {position: [0, 0, 0.3]}\n"                                                       // 4
     "target:\n"                                                                              // 5
     "  position: [0.5, 0, 0.3]\n"                                                            // 6
@@ -28,21 +28,21 @@ const char* const kValid =
     "platforms:\n"                                                                           // 8
     "  - {name: step, center: [2, 0, 0.1], size: [1, 1, 0.2]}\n"                             // 9
     "schedule:\n"                                                                            // 10
-    "  - {name: both, feet: [L, R], knots: 10, duration: [0.2, 0.6], initial: 0.4}\n"        // 11
-    "  - {name: left, feet: [L], knots: 5, duration: [0.1, 0.3]}\n"                          // 12
+    "  - {name: both, feet: [FL, FR], knots: 10, duration: [0.2, 0.6], initial: 0.4}\n"        // 11
+    "  - {name: left, feet: [FL], knots: 5, duration: [0.1, 0.3]}\n"                          // 12
     "  - {name: flight, feet: [], knots: 8, duration: [0.1, 0.5], initial: 0.25}\n"          // 13
     "total_time: [0.5, 1.2]\n"                                                               // 14
     "friction: 0.8\n"                                                                        // 15
     "normal_force: [2, 100]\n"                                                               // 16
     "clearance: {body: 0.05, foot: 0.01}\n"                                                  // 17
     "foot_workspaces:\n"                                                                     // 18
-    "  - {foot: L, center: [0, 0.1, -0.3], radius: 0.1}\n"                                   // 19
-    "  - {foot: R, center: [0, -0.1, -0.3], radius: 0.1}\n"                                  // 20
+    "  - {foot: FL, center: [0, 0.1, -0.3], radius: 0.1}\n"                                   // 19
+    "  - {foot: FR, center: [0, -0.1, -0.3], radius: 0.1}\n"                                  // 20
     "weights: {angular_velocity: 2, force: 0.001, rotation: 20, touchdown_velocity: 0.4}\n"  // 21
     "taylor_exponential: true\n"                                                             // 22
     "full_body:\n"                                                                           // 23
     "  pre_landing_knots: 7\n"                                                               // 24
-    "  final_joint_angles: [0.1, 0.2, 0.3]\n"                                                // 25
+    "  final_joint_angles: [0.1, 0.2, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0.4]\n"                        // 25
     "  weights: {configuration: 3, torque: 0.01, terminal: 30}\n"                            // 26
     "  min_normal_force: 4\n"                                                                // 27
     "  joint_friction: true\n"                                                               // 28
@@ -77,7 +77,7 @@ TEST(JumpTaskLoaderTest, RoundTripsEveryField) {
   EXPECT_EQ(t.description, "a small hop");
   EXPECT_EQ(t.source, "inline.yaml");
   EXPECT_EQ(t.robot, "a1");  // default
-  EXPECT_EQ(t.feet, (std::vector<std::string>{"L", "R"}));
+  EXPECT_EQ(t.feet, (std::vector<std::string>{"FL", "FR"}));
   EXPECT_EQ(t.start_position, Eigen::Vector3d(0, 0, 0.3));
   EXPECT_EQ(t.start_rotation_vector, Eigen::Vector3d::Zero());
   EXPECT_EQ(t.target_position, Eigen::Vector3d(0.5, 0, 0.3));
@@ -89,12 +89,12 @@ TEST(JumpTaskLoaderTest, RoundTripsEveryField) {
   EXPECT_EQ(t.platforms[0].size, Eigen::Vector3d(1, 1, 0.2));
   ASSERT_EQ(t.phases.size(), 3u);
   EXPECT_EQ(t.phases[0].name, "both");
-  EXPECT_EQ(t.phases[0].stance_feet, (std::vector<std::string>{"L", "R"}));
+  EXPECT_EQ(t.phases[0].stance_feet, (std::vector<std::string>{"FL", "FR"}));
   EXPECT_EQ(t.phases[0].knots, 10);
   EXPECT_EQ(t.phases[0].min_duration, 0.2);
   EXPECT_EQ(t.phases[0].max_duration, 0.6);
   EXPECT_EQ(t.phases[0].initial_duration, 0.4);
-  EXPECT_EQ(t.phases[1].stance_feet, (std::vector<std::string>{"L"}));
+  EXPECT_EQ(t.phases[1].stance_feet, (std::vector<std::string>{"FL"}));
   EXPECT_DOUBLE_EQ(t.phases[1].initial_duration, 0.2);  // midpoint when not given
   EXPECT_TRUE(t.phases[2].stance_feet.empty());
   EXPECT_EQ(t.phases[2].knots, 8);
@@ -107,7 +107,7 @@ TEST(JumpTaskLoaderTest, RoundTripsEveryField) {
   EXPECT_EQ(t.min_body_clearance, 0.05);
   EXPECT_EQ(t.min_foot_clearance, 0.01);
   ASSERT_EQ(t.foot_workspaces.size(), 2u);
-  EXPECT_EQ(t.foot_workspaces[1].foot, "R");
+  EXPECT_EQ(t.foot_workspaces[1].foot, "FR");
   EXPECT_EQ(t.foot_workspaces[1].center, Eigen::Vector3d(0, -0.1, -0.3));
   EXPECT_EQ(t.foot_workspaces[1].radius, 0.1);
   EXPECT_EQ(t.srb_weights.angular_velocity, 2.0);
@@ -116,7 +116,8 @@ TEST(JumpTaskLoaderTest, RoundTripsEveryField) {
   EXPECT_EQ(t.srb_weights.touchdown_velocity, 0.4);
   EXPECT_TRUE(t.taylor_exponential);
   EXPECT_EQ(t.full_body.pre_landing_knots, 7);
-  EXPECT_EQ(t.full_body.final_joint_angles, (std::vector<double>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(t.full_body.final_joint_angles,
+            (std::vector<double>{0.1, 0.2, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0.4}));
   EXPECT_EQ(t.full_body.weight_configuration, 3.0);
   EXPECT_EQ(t.full_body.weight_torque, 0.01);
   EXPECT_EQ(t.full_body.weight_terminal, 30.0);
@@ -160,35 +161,35 @@ TEST(JumpTaskLoaderTest, BadInputNamesFileLineAndKey) {
     const char* message;
   };
   const Case cases[] = {
-      {11, "  - {name: both, feet: [L, R], knots: 0, duration: [0.2, 0.6]}",
-       "t.yaml:11: schedule[0].knots: must be >= 1, got 0"},
-      {12, "  - {name: left, feet: [L], knots: 2.5, duration: [0.1, 0.3]}",
+      {11, "  - {name: both, feet: [FL, FR], knots: 0, duration: [0.2, 0.6]}",
+       "t.yaml:11: schedule[0].knots: must be in [1, 1000], got 0"},
+      {12, "  - {name: left, feet: [FL], knots: 2.5, duration: [0.1, 0.3]}",
        "t.yaml:12: schedule[1].knots: expected an integer, got '2.5'"},
-      {12, "  - {name: left, feet: [L], knots: 5, duration: [0, 0.3]}",
+      {12, "  - {name: left, feet: [FL], knots: 5, duration: [0, 0.3]}",
        "t.yaml:12: schedule[1].duration: minimum must be > 0, got 0"},
-      {12, "  - {name: left, feet: [L], knots: 5, duration: [-0.1, 0.3]}",
+      {12, "  - {name: left, feet: [FL], knots: 5, duration: [-0.1, 0.3]}",
        "t.yaml:12: schedule[1].duration: minimum must be > 0, got -0.1"},
-      {12, "  - {name: left, feet: [L], knots: 5, duration: [0.4, 0.3]}",
+      {12, "  - {name: left, feet: [FL], knots: 5, duration: [0.4, 0.3]}",
        "t.yaml:12: schedule[1].duration: minimum 0.4 exceeds maximum 0.3"},
-      {12, "  - {name: left, feet: [L], knots: 5, duration: [0.1, 0.3], initial: 0.5}",
+      {12, "  - {name: left, feet: [FL], knots: 5, duration: [0.1, 0.3], initial: 0.5}",
        "t.yaml:12: schedule[1].initial: must be in [0.1, 0.3], got 0.5"},
-      {12, "  - {name: left, feet: [L, X], knots: 5, duration: [0.1, 0.3]}",
+      {12, "  - {name: left, feet: [FL, X], knots: 5, duration: [0.1, 0.3]}",
        "t.yaml:12: schedule[1].feet[1]: 'X' is not one of the task's feet"},
-      {12, "  - {name: left, feet: [L], knots: 5, duration: [0.1, 0.3], knot: 3}",
+      {12, "  - {name: left, feet: [FL], knots: 5, duration: [0.1, 0.3], knot: 3}",
        "t.yaml:12: schedule[1].knot: unknown key (expected one of: name, feet, knots, duration, "
        "initial)"},
-      {12, "  - {name: left, feet: [L], duration: [0.1, 0.3]}",
+      {12, "  - {name: left, feet: [FL], duration: [0.1, 0.3]}",
        "t.yaml:12: schedule[1]: missing required key 'knots'"},
-      {12, "  - {name: left, feet: [L], knots: 5, duration: [0.1, 0.2, 0.3]}",
+      {12, "  - {name: left, feet: [FL], knots: 5, duration: [0.1, 0.2, 0.3]}",
        "t.yaml:12: schedule[1].duration: expected 2 numbers [min, max], got 3 number(s)"},
-      {13, "  - {name: flight, feet: [R], knots: 8, duration: [0.1, 0.5]}",
+      {13, "  - {name: flight, feet: [FR], knots: 8, duration: [0.1, 0.5]}",
        "t.yaml:13: schedule[2].feet: the last phase must be a flight phase (no feet)"},
       {14, "total_time: [0.3, 0.35]",
        "t.yaml:14: total_time: maximum 0.35 is below the sum of the phase minima 0.4"},
       {14, "total_time: [1.5, 2.0]",
        "t.yaml:14: total_time: minimum 1.5 is above the sum of the phase maxima 1.4"},
       {14, "total_time: [1.0, 0.9]",
-       "t.yaml:14: total_time: must be [min, max] with 0 < min <= max, got [1, 0.9]"},
+       "t.yaml:14: total_time: must be [min, max] with 0 < min <= max <= 10, got [1, 0.9]"},
       {15, "friction: 0", "t.yaml:15: friction: must be > 0, got 0"},
       {15, "friction: high", "t.yaml:15: friction: expected a number, got 'high'"},
       {15, "friction: [0.5]", "t.yaml:15: friction: expected a number"},
@@ -218,6 +219,23 @@ TEST(JumpTaskLoaderTest, BadInputNamesFileLineAndKey) {
       {30, "  momentum_transcription: 1",
        "t.yaml:30: full_body.momentum_transcription: expected true or false, got '1'"},
       {1, "name: [hop]", "t.yaml:1: name: expected a string"},
+      {1, "name: ../../etc/hop",
+       "t.yaml:1: name: '../../etc/hop' must be a plain file name (letters, digits, _ - ., not "
+       "starting with '.', at most 100 characters)"},
+      {2, "robot: spot", "t.yaml:2: robot: unknown robot 'spot' (known: a1)"},
+      {3, "feet: [FL, XX]", "t.yaml:3: feet[1]: 'XX' is not a foot of the a1 (FR, FL, RR, RL)"},
+      {12, "  - {name: both, feet: [FL], knots: 5, duration: [0.1, 0.3]}",
+       "t.yaml:12: schedule[1].name: phase 'both' is named twice"},
+      {12, "  - {name: left, feet: [FL], knots: 1000000, duration: [0.1, 0.3]}",
+       "t.yaml:12: schedule[1].knots: must be in [1, 1000], got 1000000"},
+      {14, "total_time: [0.5, 1e9]",
+       "t.yaml:14: total_time: must be [min, max] with 0 < min <= max <= 10, got [0.5, 1e+09]"},
+      {15, "friction: 0.8\nfriction: 0.3", "t.yaml:16: friction: key given twice"},
+      {24, "  pre_landing_knots: 100000",
+       "t.yaml:24: full_body.pre_landing_knots: must be below the plan's knot intervals (at most "
+       "280 at the longest phases), got 100000"},
+      {25, "  final_joint_angles: [0.1, 0.2, 0.3]",
+       "t.yaml:25: full_body.final_joint_angles: needs 12 entries (the a1's joints), got 3"},
       {4,
        "start: {position: [0, 0, 0.3], rotation_vector: [0, 0, 0], rotation_vector_deg: [0, "
        "0, 0]}",
@@ -299,7 +317,7 @@ TEST(JumpTaskLoaderTest, GeometryProblemsPointAtThePose) {
       << straddle;
   // COM too high for the feet to reach the ground.
   const std::string high = ErrorOf(WithLine(4, "start: {position: [0, 0, 0.6]}"));
-  EXPECT_EQ(high.rfind("t.yaml:4: start.position: foot L cannot reach the ground", 0), 0u) << high;
+  EXPECT_EQ(high.rfind("t.yaml:4: start.position: foot FL cannot reach the ground", 0), 0u) << high;
 }
 
 TEST(JumpTaskLoaderTest, LoadJumpTaskReportsTheFilePath) {
@@ -308,16 +326,40 @@ TEST(JumpTaskLoaderTest, LoadJumpTaskReportsTheFilePath) {
   const std::string path = (dir / "bad.yaml").string();
   {
     std::ofstream out(path);
-    out << WithLine(11, "  - {name: both, feet: [L, R], knots: 0, duration: [0.2, 0.6]}");
+    out << WithLine(11, "  - {name: both, feet: [FL, FR], knots: 0, duration: [0.2, 0.6]}");
   }
   try {
     LoadJumpTask(path);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), path + ":11: schedule[0].knots: must be >= 1, got 0");
+    EXPECT_EQ(std::string(e.what()), path + ":11: schedule[0].knots: must be in [1, 1000], got 0");
   }
   std::filesystem::remove_all(dir);
   EXPECT_THROW(LoadJumpTask(path), std::invalid_argument);  // gone: cannot open
+}
+
+// Sizes are bounded before anything is allocated for them: a file over 1 MiB is not read, a list
+// over 1000 items not converted.
+TEST(JumpTaskLoaderTest, SizesAreBoundedBeforeAllocation) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "caper_task_size_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "huge.yaml").string();
+  {
+    std::ofstream out(path);
+    out << kValid << "# " << std::string(kMaxTaskFileBytes, 'x') << "\n";
+  }
+  try {
+    LoadJumpTask(path);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": the task file has ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("over the limit of 1048576"), std::string::npos);
+  }
+  std::filesystem::remove_all(dir);
+  std::string list = "  final_joint_angles: [0";
+  for (int i = 0; i < kMaxListLength; ++i) list += ", 0";
+  EXPECT_EQ(ErrorOf(WithLine(25, list + "]")),
+            "t.yaml:25: full_body.final_joint_angles: a list of 1001 items, over the limit of 1000");
 }
 
 TEST(JumpTaskLoaderTest, LoadTaskTakesNamesOrPaths) {
@@ -345,7 +387,7 @@ TEST(JumpTaskValidatorTest, ValidateNamesTheSource) {
     ValidateJumpTask(t);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "inline.yaml: schedule[1].knots: must be >= 1, got 0");
+    EXPECT_EQ(std::string(e.what()), "inline.yaml: schedule[1].knots: must be in [1, 1000], got 0");
   }
 }
 
