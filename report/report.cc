@@ -10,7 +10,9 @@
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/urdf_parser.h"
 #include "report/gnuplot_writer.h"
+#include "framework/common/atomic_file.h"
 #include "report/html_page.h"
+#include "report/report_input_error.h"
 #include "report/plot_set.h"
 #include "report/replay_frames.h"
 #include "report/run_data.h"
@@ -21,11 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The whole file or none of it: a full disk or an interruption never leaves half a page.
 void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+  WriteFileAtomically(path.string(), text);
 }
 
 std::string ReadFile(const fs::path& path) {
@@ -36,7 +36,16 @@ std::string ReadFile(const fs::path& path) {
 }  // namespace
 
 ReportResult WriteReport(const std::string& run_dir, const ReportOptions& options) {
-  const RunData run = LoadRun(run_dir);
+  RunData loaded;
+  try {
+    loaded = LoadRun(run_dir);
+  } catch (const ReportInputError&) {
+    // A page from before would look like this run's report: it goes with the failure.
+    std::error_code ignored;
+    if (options.html) fs::remove(fs::path(run_dir) / "report.html", ignored);
+    throw;
+  }
+  const RunData& run = loaded;
   const PlotSet plots = BuildPlotSet(run);
   const RunPeaks peaks = ComputePeaks(run);
   ReportResult result;
@@ -88,8 +97,14 @@ ReportResult WriteReport(const std::string& run_dir, const ReportOptions& option
   }
   if (options.html) {
     const fs::path html = fs::path(run_dir) / "report.html";
-    WriteFile(html, RenderHtmlPage(run, plots, frames.get(), peaks, result.verdict, png_names,
-                                   strip_png));
+    try {
+      WriteFile(html, RenderHtmlPage(run, plots, frames.get(), peaks, result.verdict, png_names,
+                                     strip_png));
+    } catch (const std::exception&) {
+      std::error_code ignored;
+      fs::remove(html, ignored);  // not the page of an earlier run of this folder either
+      throw;
+    }
     result.html_path = html.string();
   }
   if (png_error) std::rethrow_exception(png_error);

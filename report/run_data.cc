@@ -1,7 +1,10 @@
 #include "report/run_data.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <utility>
 
 #include "report/report_input_error.h"
 
@@ -60,6 +63,12 @@ std::string RunData::PathOf(const std::string& name) const {
 
 namespace {
 
+std::string FormatNumber(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
 std::vector<std::string> StringList(const nlohmann::json& summary, const char* key,
                                     const std::string& path, std::vector<std::string> fallback) {
   if (!summary.contains(key)) return fallback;
@@ -86,13 +95,62 @@ double Limit(const nlohmann::json& limits, const char* key, const std::string& p
   return limits.at(key).get<double>();
 }
 
+// A log that is there must hold a motion to draw: rows, finite numbers, time increasing.
 std::optional<CsvTable> ReadLog(const RunData& run, const std::string& name,
                                 const std::vector<std::string>& columns) {
   const std::string path = run.PathOf(name);
   if (!fs::exists(path)) return std::nullopt;
   CsvTable table = CsvTable::Read(path);
   table.Require(columns);
+  if (table.rows() == 0) throw ReportInputError(path + ": no rows (only a header)");
+  // Line numbers count the header as line 1.
+  for (const std::string& column : table.header()) {
+    const std::vector<double>& values = table.Column(column);
+    for (int r = 0; r < table.rows(); ++r) {
+      if (!std::isfinite(values[r])) {
+        throw ReportInputError(path + ":" + std::to_string(r + 2) + ": column '" + column +
+                               "': " + FormatNumber(values[r]) + " is not a finite number");
+      }
+    }
+  }
+  const std::vector<double>& time = table.Column("time");
+  for (int r = 1; r < table.rows(); ++r) {
+    if (!(time[r] > time[r - 1])) {
+      throw ReportInputError(path + ":" + std::to_string(r + 2) + ": column 'time': " +
+                             FormatNumber(time[r]) + " after " + FormatNumber(time[r - 1]) +
+                             " (time must increase)");
+    }
+  }
   return table;
+}
+
+// A summary with a "simulation" says the closed loop ran: its logs must all be there, and
+// state.csv must reach the simulated time (1 kHz rows, so within a few ms of it).
+void CheckLogsOfTheSimulation(const RunData& run, const std::string& summary_path) {
+  if (!run.summary.contains("simulation")) return;
+  const std::pair<const char*, const std::optional<CsvTable>*> logs[] = {
+      {"state.csv", &run.state},
+      {"reference.csv", &run.reference},
+      {"torque.csv", &run.torque},
+      {"contact_forces.csv", &run.contact_forces},
+      {"mode.csv", &run.mode}};
+  for (const auto& [name, log] : logs) {
+    if (!*log) {
+      throw ReportInputError(run.PathOf(name) + ": missing, but " + summary_path +
+                             " has a simulation");
+    }
+  }
+  const nlohmann::json& simulation = run.summary["simulation"];
+  if (simulation.is_object() && simulation.contains("simulated_time_s") &&
+      simulation["simulated_time_s"].is_number()) {
+    const double simulated = simulation["simulated_time_s"].get<double>();
+    const double last = run.state->Column("time").back();
+    if (last < simulated - 0.005) {
+      throw ReportInputError(run.PathOf("state.csv") + ": ends at t = " + FormatNumber(last) +
+                             " s, before the simulated " + FormatNumber(simulated) +
+                             " s of " + summary_path + " (truncated?)");
+    }
+  }
 }
 
 }  // namespace
@@ -135,6 +193,7 @@ RunData LoadRun(const std::string& dir) {
   run.contact_forces = ReadLog(run, "contact_forces.csv", ContactForceColumns(run.feet));
   run.mode = ReadLog(run, "mode.csv", ModeColumns(run.feet));
   run.joint_plan = ReadLog(run, "joint_plan.csv", JointPlanColumns(run.joints));
+  CheckLogsOfTheSimulation(run, summary_path);
   return run;
 }
 

@@ -9,6 +9,7 @@
 #include "apps/caper/option_checks.h"
 #include "apps/caper/run_command.h"
 #include "apps/run_folder/jump_run.h"
+#include "framework/common/atomic_file.h"
 #include "optimization/srb_timing/solve_srb_timing.h"
 
 namespace caper::cli {
@@ -44,9 +45,7 @@ JumpRunOptions ToJumpRunOptions(const AblateArguments& a) {
 }
 
 void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
+  WriteFileAtomically(path, text);
 }
 
 int Ablate(const AblateArguments& a) {

@@ -26,14 +26,17 @@ struct RunArguments {
   bool no_report = false;
 };
 
-// The report of a run folder (report.html and PNGs). A failure to write it is reported, not
-// fatal: the run's own results are already in the folder.
-void WriteRunReport(const std::string& dir, bool quiet) {
+// The report of a run folder (report.html and PNGs). A failure to write it (a full disk, no
+// gnuplot) is said, and makes the command fail (exit 1) once the rest of the folder is written;
+// false then.
+bool WriteRunReport(const std::string& dir, bool quiet) {
   try {
     const report::ReportResult r = report::WriteReport(dir);
     if (!quiet) std::cout << "report: " << r.html_path << "\n";
+    return true;
   } catch (const std::exception& e) {
     std::cerr << "caper: the report was not written: " << e.what() << "\n";
+    return false;
   }
 }
 
@@ -106,7 +109,7 @@ int Run(const RunArguments& a, bool simulate) {
     if (!a.json) PrintOutcome(run.simulation->outcome);
   }
   const nlohmann::ordered_json summary = WriteSummary(options.out_dir, task, plans, simulation);
-  if (!a.no_report) WriteRunReport(options.out_dir, a.json);
+  const bool reported = a.no_report || WriteRunReport(options.out_dir, a.json);
   if (a.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
@@ -114,7 +117,7 @@ int Run(const RunArguments& a, bool simulate) {
     std::cout << "results in " << options.out_dir << "/ (summary.json, CSV logs, plans)\n";
   }
   if (!plans.ok()) std::cerr << "caper: " << plans.failure << "\n";
-  return success ? 0 : 1;
+  return success && reported ? 0 : 1;
 }
 
 struct SimulateArguments {
@@ -145,13 +148,13 @@ int Simulate(const SimulateArguments& a) {
   WriteSimulationLogs(a.dir, plans.srb, result);
   const nlohmann::ordered_json summary =
       WriteSummary(a.dir, task, plans, JumpOutcomeToJson(result.outcome));
-  WriteRunReport(a.dir, a.json);
+  const bool reported = WriteRunReport(a.dir, a.json);
   if (a.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
     PrintOutcome(result.outcome);
   }
-  return result.outcome.success ? 0 : 1;
+  return result.outcome.success && reported ? 0 : 1;
 }
 
 void Exit(int code) {

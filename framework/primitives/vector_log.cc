@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+
+#include "framework/common/atomic_file.h"
 
 namespace caper {
 
@@ -42,21 +45,22 @@ void VectorLog::WriteCsv(const std::string& path, const std::vector<std::string>
     throw std::invalid_argument("VectorLog::WriteCsv: " + std::to_string(names.size()) +
                                 " column names for a log of size " + std::to_string(size_));
   }
-  std::FILE* file = std::fopen(path.c_str(), "w");
-  if (file == nullptr) throw std::runtime_error("VectorLog::WriteCsv: cannot write '" + path + "'");
-  std::fputs("t", file);
+  std::string text = "t";
+  char cell[32];
   for (int i = 0; i < size_; ++i) {
-    std::fprintf(file, ",%s", names.empty() ? ("u" + std::to_string(i)).c_str() : names[i].c_str());
+    text += "," + (names.empty() ? "u" + std::to_string(i) : names[i]);
   }
-  std::fputc('\n', file);
+  text += '\n';
   for (int k = 0; k < num_samples(); ++k) {
-    std::fprintf(file, "%.17g", times_[k]);
-    for (int i = 0; i < size_; ++i) std::fprintf(file, ",%.17g", data_[k * size_ + i]);
-    std::fputc('\n', file);
+    std::snprintf(cell, sizeof(cell), "%.17g", times_[k]);
+    text += cell;
+    for (int i = 0; i < size_; ++i) {
+      std::snprintf(cell, sizeof(cell), ",%.17g", data_[k * size_ + i]);
+      text += cell;
+    }
+    text += '\n';
   }
-  if (std::fclose(file) != 0) {
-    throw std::runtime_error("VectorLog::WriteCsv: error writing '" + path + "'");
-  }
+  WriteFileAtomically(path, text);  // throws std::runtime_error naming the path
 }
 
 }  // namespace caper

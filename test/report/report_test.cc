@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -183,6 +184,50 @@ TEST(ReportTest, BadInputIsOneLineNamingFileAndColumn) {
   EXPECT_EQ(error.find('\n'), std::string::npos);
 }
 
+// Damaged logs are bad input, never a green page: a header without rows, a missing log of a run
+// that simulated, a non-finite number, time that does not increase, a log cut short; and the
+// page from before does not stay behind looking current.
+TEST(ReportTest, DamagedLogsAreBadInputAndTakeThePageFromBeforeWithThem) {
+  const std::string dir = testing::FreshTestDir();
+  const fs::path state = fs::path(dir) / "state.csv";
+  const fs::path page = fs::path(dir) / "report.html";
+  const auto rewrite_state = [&](const std::function<void(std::vector<std::string>*)>& edit) {
+    testing::WriteSyntheticRun(dir);
+    ReportOptions options;
+    options.png = false;
+    WriteReport(dir, options);  // a good page first
+    ASSERT_TRUE(fs::exists(page));
+    std::istringstream in(ReadAll(state.string()));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    edit(&lines);
+    std::ofstream out(state);
+    for (const std::string& line : lines) out << line << "\n";
+  };
+  rewrite_state([](std::vector<std::string>* lines) { lines->resize(1); });
+  EXPECT_EQ(InputError(dir), state.string() + ": no rows (only a header)");
+  EXPECT_FALSE(fs::exists(page));
+  rewrite_state([](std::vector<std::string>* lines) {
+    std::string& row = (*lines)[3];
+    row = row.substr(0, row.find(',')) + ",nan" + row.substr(row.find(',', row.find(',') + 1));
+  });
+  EXPECT_EQ(InputError(dir), state.string() + ":4: column 'x': nan is not a finite number");
+  rewrite_state([](std::vector<std::string>* lines) { std::swap((*lines)[2], (*lines)[3]); });
+  EXPECT_NE(InputError(dir).find(state.string() + ":4: column 'time': "), std::string::npos);
+  EXPECT_NE(InputError(dir).find("(time must increase)"), std::string::npos);
+
+  testing::WriteSyntheticRun(dir);
+  fs::remove(fs::path(dir) / "torque.csv");
+  EXPECT_EQ(InputError(dir), (fs::path(dir) / "torque.csv").string() + ": missing, but " +
+                                 (fs::path(dir) / "summary.json").string() +
+                                 " has a simulation");
+  testing::WriteSyntheticRun(dir);
+  nlohmann::json summary = testing::SyntheticSummary({});
+  summary["simulation"]["simulated_time_s"] = 100.0;
+  std::ofstream(fs::path(dir) / "summary.json") << summary.dump();
+  EXPECT_NE(InputError(dir).find("before the simulated 100 s"), std::string::npos);
+}
+
 // `caper report` itself: exit codes and one-line errors.
 int RunCli(const std::string& arguments, std::string* err) {
   const std::string err_file = testing::FreshTestDir("_stderr") + "/err.txt";
@@ -218,6 +263,25 @@ TEST(ReportTest, CliExitCodes) {
   EXPECT_EQ(RunCli(dir + " --no-png", &err), 0) << err;
   EXPECT_TRUE(fs::exists(fs::path(dir) / "report.html"));
   EXPECT_NE(RunCli(dir + " --snapshots 0", &err), 0) << err;  // rejected by CLI11's range check
+
+  // A write that fails (a file-size limit stands in for a full disk: report.html is far over
+  // 64 KiB): exit 1 naming the file, and neither half a page nor the page from before.
+  ASSERT_TRUE(fs::exists(fs::path(dir) / "report.html"));
+  const std::string err_file = testing::FreshTestDir("_stderr") + "/err.txt";
+  const std::string limited = "bash -c \"trap '' XFSZ; ulimit -f 64; " + std::string(CAPER_CLI) +
+                              " report " + dir + " --no-png\" >/dev/null 2>" + err_file;
+  const int status = std::system(limited.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  err = ReadAll(err_file);
+  EXPECT_NE(err.find((fs::path(dir) / "report.html").string() + ": write failed"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "report.html"));
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().filename().string().find(".report.html.tmp"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -57,6 +57,8 @@ nlohmann::json SyntheticSummary(const SyntheticRunOptions& options) {
         {"body_contact", !options.success},
         {"realtime_factor", 2.4},
         {"failure", options.success ? "" : "the trunk hit the ground at t = 0.71 s"}}}};
+  // A run that wrote no simulation logs did not simulate: its summary has no simulation.
+  if (!options.write_logs) s.erase("simulation");
   return s;
 }
 

@@ -94,7 +94,7 @@ TEST(Primitives, LogSinkWritesCsv) {
   EXPECT_EQ(second, "0.25,3,4");
   EXPECT_THAT([&] { log.WriteCsv("/nonexistent/dir/log.csv"); },
               ::testing::ThrowsMessage<std::runtime_error>(
-                  "VectorLog::WriteCsv: cannot write '/nonexistent/dir/log.csv'"));
+                  HasSubstr("/nonexistent/dir/log.csv: cannot be written")));
   EXPECT_THAT([&] { log.WriteCsv(path.string(), {"x"}); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   HasSubstr("1 column names for a log of size 2")));
