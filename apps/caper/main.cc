@@ -2,6 +2,7 @@
 // Bad input, in a subcommand or on the command line, prints one line on stderr and exits with
 // code 2.
 
+#include <csignal>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -13,8 +14,24 @@
 #include "apps/caper/robust_command.h"
 #include "apps/caper/run_command.h"
 #include "apps/caper/tasks_command.h"
+#include "framework/common/interruption.h"
+
+namespace {
+
+// After SIGINT or SIGTERM the command has stopped its solve or simulation and written what it
+// had (atomically): say so, and exit as the shell expects of a signal, 128 + its number.
+int Interrupted(int code) {
+  const int signal_number = caper::StopSignal();
+  if (signal_number == 0) return code;
+  std::cerr << "caper: interrupted by " << (signal_number == SIGINT ? "SIGINT" : "SIGTERM")
+            << "; the solve or simulation stopped there, and every file written is complete\n";
+  return 128 + signal_number;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  caper::InstallStopHandlers();
   CLI::App app{"caper: contact-timing and trajectory optimization for 3D jumping"};
   app.require_subcommand(1);
   caper::cli::AddModelCommand(app);
@@ -29,12 +46,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
-    return e.get_exit_code();  // a subcommand's exit code (it printed its own line)
+    return Interrupted(e.get_exit_code());  // a subcommand's exit code (it printed its line)
   } catch (const CLI::Error& e) {
     // --help prints and exits 0; a bad argument is bad input like any other: one line, code 2.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
     std::cerr << "caper: " << e.what() << "\n";
     return 2;
   }
-  return 0;
+  return Interrupted(0);
 }

@@ -131,6 +131,7 @@ struct SimulateArguments {
 int Simulate(const SimulateArguments& a) {
   opt::JumpTask task;
   const JumpPlans plans = LoadJumpPlans(a.dir, &task);
+  LockRunDirectory(a.dir);  // it rewrites the folder's logs, summary and report
   JumpSimulationOptions options;
   if (a.friction > 0.0) options.pipeline.plant.contact.friction_coefficient = a.friction;
   options.pipeline.predict_landing_posture = a.landing_posture;

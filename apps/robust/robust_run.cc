@@ -13,6 +13,7 @@
 
 #include "apps/run_folder/run_folder_plan_cache.h"
 #include "framework/common/atomic_file.h"
+#include "framework/common/interruption.h"
 #include "models/a1/a1_model.h"
 #include "optimization/plan_io/json_io.h"
 #include "report/report.h"
@@ -97,7 +98,7 @@ RobustResult RunRobust(const opt::JumpTask& task, const RobustOptions& options) 
   result.jobs = std::clamp(options.jobs > 0 ? options.jobs : UsableCores(), 1, options.trials);
   std::atomic<int> next{0};
   const auto work = [&] {
-    for (int i = next++; i < options.trials; i = next++) {
+    for (int i = next++; i < options.trials && !StopRequested(); i = next++) {
       TrialResult& trial = result.trials[i];
       trial.draw = Draw(options, simulation, i);
       try {
@@ -118,6 +119,10 @@ RobustResult RunRobust(const opt::JumpTask& task, const RobustOptions& options) 
   for (std::thread& t : threads) t.join();
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Trials cut short are not outcomes: no rate is computed from them, nothing is written.
+  if (StopRequested()) {
+    throw std::runtime_error("interrupted during the trials; no results written");
+  }
 
   std::vector<double> errors, tilts;
   double worst_error = -1.0;

@@ -1,11 +1,18 @@
 #include "apps/run_folder/jump_run.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -136,6 +143,28 @@ void MakeRunDirectory(const std::string& dir) {
   if (error || !fs::is_directory(dir)) {
     throw BadInput(dir + ": cannot create the output folder (" + error.message() + ")");
   }
+  LockRunDirectory(dir);
+}
+
+void LockRunDirectory(const std::string& dir) {
+  static std::mutex mutex;
+  static std::set<std::string> held;
+  std::error_code error;
+  const std::string key = fs::weakly_canonical(dir, error).string();
+  const std::lock_guard<std::mutex> guard(mutex);
+  if (held.count(key) != 0) return;
+  const std::string path = (fs::path(dir) / ".caper.lock").string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw BadInput(path + ": cannot create the folder's lock (" + std::strerror(errno) + ")");
+  }
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw BadInput(dir +
+                   ": another caper process is writing this folder; wait for it to finish or "
+                   "choose another --out");
+  }
+  held.insert(key);  // the descriptor stays open: the lock is held until the process ends
 }
 
 nlohmann::ordered_json SrbSummary(const opt::SrbPlan& plan) {

@@ -60,8 +60,15 @@ struct JumpRun {
 /// The task named on the command line (built-in name or YAML path), as BadInput on failure.
 opt::JumpTask LoadTaskOrThrow(const std::string& name_or_path);
 
-/// Creates the folder (and parents). Throws BadInput naming it if that fails.
+/// Creates the folder (and parents) and locks it (LockRunDirectory). Throws BadInput naming it if
+/// that fails.
 void MakeRunDirectory(const std::string& dir);
+
+/// One process writes a run folder at a time: an advisory lock (flock) on DIR/.caper.lock, held
+/// until the process ends (the kernel drops it when a process dies, so it never goes stale). A
+/// second process does not wait: it throws BadInput "DIR: another caper process is writing this
+/// folder; ..." (exit 2). Locking again a folder this process holds does nothing.
+void LockRunDirectory(const std::string& dir);
 
 /// The simulation options of a run: options.simulation with the run's knot scale, knot step,
 /// time limit and (with options.progress) the solvers' progress on one stderr line.

@@ -14,6 +14,7 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include "framework/common/interruption.h"
 #include "optimization/linear_solver/heap_retention_scope.h"
 #include "optimization/linear_solver/mumps_ma57_adapter.h"
 
@@ -139,6 +140,7 @@ class ProgramTnlp final : public Ipopt::TNLP {
                              Number inf_du, Number, Number, Number, Number, Number, Index,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.iterations = iter;
+    if (StopRequested()) return false;  // SIGINT or SIGTERM: User_Requested_Stop
     if (!options_.iteration_callback) return true;
     return options_.iteration_callback({iter, obj_value, inf_pr, inf_du});
   }

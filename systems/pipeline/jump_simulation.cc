@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "framework/common/interruption.h"
 #include "framework/math/so3.h"
 #include "framework/primitives/constant_value_source.h"
 #include "framework/primitives/vector_log_sink.h"
@@ -22,7 +23,9 @@ double TiltDeg(const Eigen::Matrix3d& rotation) { return math::Tilt(rotation) * 
 
 // The verdict: the first of the success criteria the landing fails, if any.
 JumpOutcome Judge(JumpOutcome out, const JumpSimulationOptions& options) {
-  if (out.touchdown_time_s < 0.0) {
+  if (out.failure_reason == "interrupted") {
+    out.failure = "interrupted at t = " + std::to_string(out.simulated_time_s) + " s";
+  } else if (out.touchdown_time_s < 0.0) {
     out.failure =
         "no touchdown within " + std::to_string(options.touchdown_wait) + " s of the plan's end";
     out.failure_reason = "no_touchdown";
@@ -163,6 +166,10 @@ JumpSimulationResult JumpSimulation::Run(const Eigen::Isometry3d& initial_offset
   bool lift_off_measured = lift_off_knot < 0;
   simulator.set_monitor([&](const Context& context) {
     const double t = context.get_time();
+    if (StopRequested()) {
+      out.failure_reason = "interrupted";
+      return MonitorResult::Stop("interrupted");
+    }
     if (!lift_off_measured && t >= lift_off_knot * plan.dt - 1e-9) {
       lift_off_measured = true;
       const Eigen::VectorXd& x = state_port.EvalVector(plant_context);

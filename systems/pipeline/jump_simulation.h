@@ -45,7 +45,8 @@ struct JumpOutcome {
   bool success = false;
   std::string failure;  ///< "" on success, else the first criterion that failed
   /// The failed criterion's short name: "no_touchdown", "body_contact", "tilt",
-  /// "position_error", "heading_error" ("" on success).
+  /// "position_error", "heading_error", "interrupted" (a stop was requested: StopRequested())
+  /// ("" on success).
   std::string failure_reason;
   double touchdown_time_s = -1.0;       ///< when the detector switched to landing (-1: never)
   double final_position_error_m = 0.0;  ///< |COM − target| at touchdown + settle_time

@@ -149,5 +149,49 @@ TEST(RunCommandErrorsTest, BadInputExitsTwoWithOneLine) {
   fs::remove_all(dir);
 }
 
+// SIGINT in the middle of a full-body solve (the barrel roll's takes 10-40 s here; the signal
+// comes 3 s in): Ipopt stops at its next iteration, the run writes its summary with the stop as
+// the failure, says it was interrupted, exits 130, and leaves no temporary file.
+TEST(RunCommandInterruptTest, SigintStopsTheSolveAndLeavesCompleteFiles) {
+  const fs::path dir = caper::testing::FreshTempDir("run_interrupted");
+  const fs::path out = dir / "run";
+  const std::string command = "timeout --preserve-status -s INT 3 " + std::string(CAPER_CLI) +
+                              " run barrel_roll --no-report --out " + out.string() + " >" +
+                              (dir / "out.txt").string() + " 2>" + (dir / "err.txt").string();
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  const std::string err = caper::testing::ReadFileText(dir / "err.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 130) << err;
+  EXPECT_NE(err.find("caper: interrupted by SIGINT"), std::string::npos) << err;
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_EQ(summary.count("simulation"), 0u);  // it never got to the closed loop
+  EXPECT_NE(summary.dump().find("User_Requested_Stop"), std::string::npos) << summary.dump(1);
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+  }
+  fs::remove_all(dir);
+}
+
+// Two runs into one folder: the second says the folder is being written and exits 2 at once,
+// without touching it; the first is then interrupted.
+TEST(RunCommandInterruptTest, ASecondRunIntoABusyFolderExitsTwo) {
+  const fs::path dir = caper::testing::FreshTempDir("run_locked");
+  const fs::path out = dir / "run";
+  const std::string first = "timeout -s INT 4 " + std::string(CAPER_CLI) +
+                            " run barrel_roll --no-report --out " + out.string() +
+                            " >/dev/null 2>&1 &";
+  ASSERT_EQ(std::system(first.c_str()), 0);
+  for (int i = 0; i < 100 && !fs::exists(out / ".caper.lock"); ++i) {
+    std::system("sleep 0.02");
+  }
+  const CliResult second = RunCaper("run lateral_jump --out " + out.string());
+  EXPECT_EQ(second.code, 2) << second.err;
+  EXPECT_EQ(second.err, "caper run: " + out.string() +
+                            ": another caper process is writing this folder; wait for it to "
+                            "finish or choose another --out\n");
+  std::system("sleep 4.5");  // the first is interrupted at 4 s and exits
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace caper::cli
