@@ -36,7 +36,23 @@ endif()
 
 option(CAPER_WERROR "Treat compiler warnings as errors (on under CI)" OFF)
 option(CAPER_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+option(CAPER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test --sanitize)" OFF)
+option(CAPER_FUZZ "Build the fuzz targets with libFuzzer and the sanitizers (clang; scripts/fuzz)" OFF)
 option(CAPER_BUILD_TESTS "Build the tests" ON)
+if(CAPER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CAPER_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ... -DCAPER_FUZZ=ON")
+  endif()
+  # Coverage for libFuzzer's guidance in every library the targets call, and the sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CAPER_SANITIZE)
+  # Every finding is an error: UBSan stops at the first instead of printing and going on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 option(CAPER_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 # ccache (a Debian package scripts/install-deps installs) when present: the template-heavy

@@ -50,3 +50,28 @@ add_test(NAME PackageTest.InstallMoveAndBuildTheExamples
                  ${PROJECT_BINARY_DIR} ${CMAKE_GENERATOR})
 set_tests_properties(PackageTest.InstallMoveAndBuildTheExamples PROPERTIES LABELS package
                      TIMEOUT 600)
+
+# Fuzz targets (test/fuzz): the task loader, the URDF loader and the run-folder readers. Built
+# with libFuzzer under CAPER_FUZZ (clang; scripts/fuzz), else with fuzz_driver.cc's main, which
+# runs the committed corpus and seeded mutations of it: briefly in the default run, longer in the
+# slow one.
+set(caper_fuzz_deps_task_file caper_optimization)
+set(caper_fuzz_deps_urdf caper_models)
+set(caper_fuzz_deps_run_folder caper_report caper_optimization nlohmann_json::nlohmann_json)
+foreach(target task_file urdf run_folder)
+  add_executable(fuzz_${target} fuzz/${target}_fuzz.cc)
+  target_link_libraries(fuzz_${target} PRIVATE ${caper_fuzz_deps_${target}})
+  caper_set_warnings(fuzz_${target})
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+  if(CAPER_FUZZ)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    target_sources(fuzz_${target} PRIVATE fuzz/fuzz_driver.cc)
+    add_test(NAME Fuzz.${target} COMMAND fuzz_${target} --runs 3000 ${corpus})
+    add_test(NAME FuzzSlow.${target} COMMAND fuzz_${target} --runs 300000 --seed 2 ${corpus})
+    set_tests_properties(Fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 300
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(FuzzSlow.${target} PROPERTIES LABELS slow TIMEOUT 3600
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endforeach()

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -276,6 +277,29 @@ JumpPlans LoadJumpPlans(const std::string& dir, opt::JumpTask* task) {
     JumpPlans plans;
     plans.srb = opt::LoadSrbPlan((d / "srb_plan.json").string());
     plans.joint_plan = opt::LoadJointPlan((d / "joint_plan.json").string());
+    // The three files must be of one run: a run into this folder that was cut short may have
+    // replaced one of them and not the others.
+    const auto mismatch = [&](const std::string& file, const std::string& what) {
+      return BadInput((d / file).string() + ": " + what +
+                      " (files of different runs: run the task again into this folder)");
+    };
+    if (plans.srb.task_name != task->name) {
+      throw mismatch("srb_plan.json", "is the plan of task '" + plans.srb.task_name +
+                                          "', task.yaml is '" + task->name + "'");
+    }
+    if (plans.joint_plan.task != task->name) {
+      throw mismatch("joint_plan.json", "is the plan of task '" + plans.joint_plan.task +
+                                            "', task.yaml is '" + task->name + "'");
+    }
+    if (plans.srb.ok() && plans.joint_plan.ok() && plans.joint_plan.num_knots() > 1) {
+      double srb_duration = 0.0;
+      for (const double t : plans.srb.durations) srb_duration += t;
+      if (std::abs(plans.joint_plan.duration() - srb_duration) > plans.joint_plan.dt + 1e-9) {
+        throw mismatch("joint_plan.json",
+                       "lasts " + std::to_string(plans.joint_plan.duration()) +
+                           " s, the SRB plan's phases " + std::to_string(srb_duration) + " s");
+      }
+    }
     plans.srb.report.from_cache = true;
     plans.joint_plan.report.from_cache = true;
     if (!plans.srb.ok()) plans.failure = (d / "srb_plan.json").string() + ": the plan failed";
@@ -283,6 +307,8 @@ JumpPlans LoadJumpPlans(const std::string& dir, opt::JumpTask* task) {
       plans.failure = (d / "joint_plan.json").string() + ": " + plans.joint_plan.report.failure;
     }
     return plans;
+  } catch (const BadInput&) {
+    throw;
   } catch (const std::exception& e) {
     throw BadInput(e.what());
   }

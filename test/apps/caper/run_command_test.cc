@@ -102,6 +102,24 @@ TEST(RunCommandTest, ForwardHopEndToEnd) {
     EXPECT_TRUE(c["srb"]["from_cache"].get<bool>());
     EXPECT_FALSE(c["full_body"]["from_cache"].get<bool>());
   }
+  {
+    SCOPED_TRACE("plans of another run are not simulated against this task");
+    const fs::path mixed = dir / "mixed";
+    fs::copy(out, mixed, fs::copy_options::recursive);
+    fs::remove(mixed / ".caper.lock");
+    std::string yaml = caper::testing::ReadFileText(mixed / "task.yaml");
+    const std::string name = nlohmann::json::parse(RunCaper("simulate " + out.string() +
+                                                            " --json")
+                                                       .out)["task"];
+    yaml.replace(yaml.find("name: " + name), 6 + name.size(), "name: another_task");
+    std::ofstream(mixed / "task.yaml") << yaml;
+    const CliResult r = RunCaper("simulate " + mixed.string());
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find((mixed / "srb_plan.json").string() + ": is the plan of task '" + name +
+                         "', task.yaml is 'another_task' (files of different runs"),
+              std::string::npos)
+        << r.err;
+  }
   fs::remove_all(dir);
 }
 

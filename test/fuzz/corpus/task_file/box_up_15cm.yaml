@@ -1,0 +1,36 @@
+# Jump up onto a 0.15 m box, 0.45 m forward, adapted from forward_jump.yaml (target z = 0.15 + 0.27).
+# The box's near edge is at x = 0.225 m: the start front feet (x = 0.18) are 4.5 cm before it and
+# the landing rear feet (x = 0.45 - 0.18 = 0.27) 4.5 cm beyond it. (0.3 m forward cannot be
+# written: the start front feet at x = 0.18 lie beyond the landing rear feet at x = 0.12, so no
+# edge separates ground from box; the loader rejects it, "foot FR ... is over platform 'box'".)
+# Schedule: four legs, rear legs, flight.
+name: box_up_15cm
+description: "0.45 m forward onto a 0.15 m box; four legs, rear legs, flight"
+robot: a1
+feet: [FR, FL, RR, RL]
+start: {position: [0.0, 0.0, 0.27]}
+target: {position: [0.45, 0.0, 0.42]}
+platforms:
+  - {name: box, center: [0.725, 0.0, 0.075], size: [1.0, 1.0, 0.15]}
+schedule:
+  - {name: four_legs, feet: [FR, FL, RR, RL], knots: 25, duration: [0.3, 0.8], initial: 0.5}
+  - {name: rear_legs, feet: [RR, RL], knots: 15, duration: [0.15, 0.4], initial: 0.3}
+  - {name: flight, feet: [], knots: 18, duration: [0.15, 0.6], initial: 0.35}
+total_time: [0.6, 1.9]
+# Planned inside a cone of mu = 0.4, the least friction it should land on, and at 85 % of the
+# torque and 90 % of the speed limits, so that slippery ground and a payload leave the feedback
+# room (benchmarks/RESULTS.md, "Robustness").
+friction: 0.4
+normal_force: [5.0, 250.0]
+clearance: {body: 0.1, foot: 0.0}
+# Foot workspaces of eq. (2c), as in the shipped tasks: the foot under each hip at COM height
+# 0.27 m, radius 0.12 m.
+foot_workspaces:
+  - {foot: FR, center: [0.18, -0.13, -0.27], radius: 0.12}
+  - {foot: FL, center: [0.18, 0.13, -0.27], radius: 0.12}
+  - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
+  - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
+full_body:
+  effort_fraction: 0.85
+  speed_fraction: 0.9
+  pre_landing_knots: 10
