@@ -7,14 +7,14 @@
 #include <memory>
 #include <stdexcept>
 
+#include "framework/common/atomic_file.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/urdf_parser.h"
 #include "report/gnuplot_writer.h"
-#include "framework/common/atomic_file.h"
 #include "report/html_page.h"
-#include "report/report_input_error.h"
 #include "report/plot_set.h"
 #include "report/replay_frames.h"
+#include "report/report_input_error.h"
 #include "report/run_data.h"
 #include "report/snapshot_strip.h"
 

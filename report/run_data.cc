@@ -116,9 +116,9 @@ std::optional<CsvTable> ReadLog(const RunData& run, const std::string& name,
   const std::vector<double>& time = table.Column("time");
   for (int r = 1; r < table.rows(); ++r) {
     if (!(time[r] > time[r - 1])) {
-      throw ReportInputError(path + ":" + std::to_string(r + 2) + ": column 'time': " +
-                             FormatNumber(time[r]) + " after " + FormatNumber(time[r - 1]) +
-                             " (time must increase)");
+      throw ReportInputError(path + ":" + std::to_string(r + 2) +
+                             ": column 'time': " + FormatNumber(time[r]) + " after " +
+                             FormatNumber(time[r - 1]) + " (time must increase)");
     }
   }
   return table;
@@ -147,8 +147,8 @@ void CheckLogsOfTheSimulation(const RunData& run, const std::string& summary_pat
     const double last = run.state->Column("time").back();
     if (last < simulated - 0.005) {
       throw ReportInputError(run.PathOf("state.csv") + ": ends at t = " + FormatNumber(last) +
-                             " s, before the simulated " + FormatNumber(simulated) +
-                             " s of " + summary_path + " (truncated?)");
+                             " s, before the simulated " + FormatNumber(simulated) + " s of " +
+                             summary_path + " (truncated?)");
     }
   }
 }

@@ -131,8 +131,9 @@ void AddAblateCommand(CLI::App& app) {
       ->add_option("--dt", a->dt,
                    "Full-body knot step in seconds for every phase (default 0: the task's)")
       ->check(KnotStepValidator());
-  command->add_option("--max-solve-time", a->max_solve_time,
-                      "Wall-time limit of each full-body solve in seconds (default 600)")
+  command
+      ->add_option("--max-solve-time", a->max_solve_time,
+                   "Wall-time limit of each full-body solve in seconds (default 600)")
       ->check(FiniteRange(0.001, 1e6));
   command->add_flag("--no-cache", a->no_cache, "Solve the standard plan again");
   command->add_flag("--json", a->json, "Print the table as JSON");

@@ -8,7 +8,8 @@
 namespace caper::cli {
 
 CLI::Validator FiniteRange(double lo, double hi) {
-  const std::string range = "[" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]";
+  const std::string range =
+      "[" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]";
   return CLI::Validator(
       [lo, hi, range](const std::string& text) -> std::string {
         double x = 0.0;

@@ -295,9 +295,9 @@ JumpPlans LoadJumpPlans(const std::string& dir, opt::JumpTask* task) {
       double srb_duration = 0.0;
       for (const double t : plans.srb.durations) srb_duration += t;
       if (std::abs(plans.joint_plan.duration() - srb_duration) > plans.joint_plan.dt + 1e-9) {
-        throw mismatch("joint_plan.json",
-                       "lasts " + std::to_string(plans.joint_plan.duration()) +
-                           " s, the SRB plan's phases " + std::to_string(srb_duration) + " s");
+        throw mismatch("joint_plan.json", "lasts " + std::to_string(plans.joint_plan.duration()) +
+                                              " s, the SRB plan's phases " +
+                                              std::to_string(srb_duration) + " s");
       }
     }
     plans.srb.report.from_cache = true;

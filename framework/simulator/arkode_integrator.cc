@@ -87,9 +87,10 @@ std::string ArkodeIntegrator::name() const {
 
 ARKodeButcherTable ArkodeIntegrator::ExplicitTable() const {
   ARKodeButcherTable table =
-      butcher_table_ < -1 ? CustomTable(butcher_table_, /*first_same_as_last=*/!fresh_stages_)
-                          : ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(
-                                butcher_table_ >= 0 ? butcher_table_ : ARKODE_DORMAND_PRINCE_7_4_5));
+      butcher_table_ < -1
+          ? CustomTable(butcher_table_, /*first_same_as_last=*/!fresh_stages_)
+          : ARKodeButcherTable_LoadERK(static_cast<ARKODE_ERKTableID>(
+                butcher_table_ >= 0 ? butcher_table_ : ARKODE_DORMAND_PRINCE_7_4_5));
   if (table == nullptr) {
     throw std::invalid_argument(name() + ": no explicit Butcher table " +
                                 std::to_string(butcher_table_));

@@ -36,9 +36,9 @@ class ArkodeIntegrator final : public Integrator {
   /// default of `method`, or one of the explicit tables ARKODE does not ship: kClassicalRk4
   /// (Kutta's 4th-order method), kRalston (the 2-stage 2nd-order method of least error bound).
   ///
-  /// With error control, SUNDIALS before 6.6 takes an explicit method whose last node is c_s = 1 for
-  /// first-same-as-last and reuses its last stage as the next step's first, which is wrong unless
-  /// the table's last row of A is b (LLNL/sundials issue 311): Heun-Euler, the ARK* explicit
+  /// With error control, SUNDIALS before 6.6 takes an explicit method whose last node is c_s = 1
+  /// for first-same-as-last and reuses its last stage as the next step's first, which is wrong
+  /// unless the table's last row of A is b (LLNL/sundials issue 311): Heun-Euler, the ARK* explicit
   /// tables, and the classical RK4 written as 4 stages would all silently lose an order between
   /// resets. So there kClassicalRk4 is written with a fifth stage at y_{n+1} that makes it truly
   /// first-same-as-last, and a table ID with the flaw throws std::invalid_argument on such a

@@ -77,8 +77,8 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
         u = tau[iv] - s.dot(data.pA[i]);
       }
       data.U[i].col(0) = ucol;
-      const T dinv = T(1) / (axis >= 0 ? ucol[axis]
-                                       : JointAxisMotion(model, i).template cast<T>().dot(ucol));
+      const T dinv =
+          T(1) / (axis >= 0 ? ucol[axis] : JointAxisMotion(model, i).template cast<T>().dot(ucol));
       data.Dinv[i](0, 0) = dinv;
       data.u[i][0] = u;
       if (p > 0) {

@@ -92,10 +92,10 @@ std::optional<JumpTaskProblem> CheckSchedule(const JumpTask& task) {
   }
   if (!(task.min_total_time > 0.0) || !(task.min_total_time <= task.max_total_time) ||
       !(task.max_total_time <= kMaxTotalTime)) {
-    return JumpTaskProblem{"total_time", "must be [min, max] with 0 < min <= max <= " +
-                                             Num(kMaxTotalTime) + ", got [" +
-                                             Num(task.min_total_time) + ", " +
-                                             Num(task.max_total_time) + "]"};
+    return JumpTaskProblem{
+        "total_time", "must be [min, max] with 0 < min <= max <= " + Num(kMaxTotalTime) +
+                          ", got [" + Num(task.min_total_time) + ", " + Num(task.max_total_time) +
+                          "]"};
   }
   if (sum_min > task.max_total_time) {
     return JumpTaskProblem{"total_time", "maximum " + Num(task.max_total_time) +
@@ -372,9 +372,8 @@ std::optional<JumpTaskProblem> FindJumpTaskProblem(const JumpTask& task) {
   const std::vector<double>& angles = task.full_body.final_joint_angles;
   if (!angles.empty() && angles.size() != static_cast<size_t>(robot->actuated_joints)) {
     return JumpTaskProblem{"full_body.final_joint_angles",
-                           "needs " + std::to_string(robot->actuated_joints) +
-                               " entries (the " + robot->name + "'s joints), got " +
-                               std::to_string(angles.size())};
+                           "needs " + std::to_string(robot->actuated_joints) + " entries (the " +
+                               robot->name + "'s joints), got " + std::to_string(angles.size())};
   }
   if (auto p = CheckSchedule(task)) return p;
   if (auto p = CheckScalars(task)) return p;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "framework/math/so3.h"
+#include "optimization/jump_task/jump_task_validator.h"
 #include "optimization/nlp/infinity.h"
 #include "optimization/nlp/knot_constraint_set.h"
 #include "optimization/nlp/knot_cost_term.h"
@@ -13,7 +14,6 @@
 #include "optimization/srb_timing/srb_contact_functions.h"
 #include "optimization/srb_timing/srb_cost_functions.h"
 #include "optimization/srb_timing/srb_dynamics_functions.h"
-#include "optimization/jump_task/jump_task_validator.h"
 #include "optimization/srb_timing/wrench_sum_constraint.h"
 
 namespace caper::opt {

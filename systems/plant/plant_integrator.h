@@ -30,11 +30,11 @@ enum class PlantIntegrator {
 
 /// The default for a plant in a closed loop with a 10 kHz controller. The joint PD changes the
 /// torque every 0.1 ms, so no step can be longer; a one-step method at exactly that step, whose
-/// stages are all evaluated afresh (ARKStep: a new torque restarts nothing), is the cheapest, and at 0.1 ms the plant's fastest
-/// modes (contact, stiff joint PD) are far inside any explicit method's stability region
-/// (ω·h ≈ 0.04), so a 2nd-order method lands every jump as RK4 does at half its evaluations.
-/// Not error-controlled: the fixed step is also what keeps a touchdown from being stepped over.
-/// Pick kArkodeExplicit for an error-controlled run.
+/// stages are all evaluated afresh (ARKStep: a new torque restarts nothing), is the cheapest, and
+/// at 0.1 ms the plant's fastest modes (contact, stiff joint PD) are far inside any explicit
+/// method's stability region (ω·h ≈ 0.04), so a 2nd-order method lands every jump as RK4 does at
+/// half its evaluations. Not error-controlled: the fixed step is also what keeps a touchdown from
+/// being stepped over. Pick kArkodeExplicit for an error-controlled run.
 constexpr PlantIntegrator kDefaultPlantIntegrator = PlantIntegrator::kArkodeRalston;
 
 /// Every kind, in declaration order.

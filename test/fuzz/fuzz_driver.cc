@@ -28,10 +28,10 @@ namespace {
 
 using Bytes = std::string;
 
-const char* const kTokens[] = {"{",   "}",    "[",    "]",     ":",    ",",     "\n",   "- ",
-                               "\"",  "'",    "<",    ">",     "</",   "/>",    "=",    "nan",
-                               "inf", "-inf", "1e308", "-1",   "0",    "1e-320", "&",   "*a",
-                               "&a ", "!!",   "<<: ", "#",     "\t",   "\\u0000", "null", "true"};
+const char* const kTokens[] = {"{",   "}",    "[",     "]",  ":",  ",",       "\n",   "- ",
+                               "\"",  "'",    "<",     ">",  "</", "/>",      "=",    "nan",
+                               "inf", "-inf", "1e308", "-1", "0",  "1e-320",  "&",    "*a",
+                               "&a ", "!!",   "<<: ",  "#",  "\t", "\\u0000", "null", "true"};
 
 Bytes Mutate(Bytes input, const std::vector<Bytes>& corpus, std::mt19937_64& rng,
              std::size_t max_len) {
@@ -91,8 +91,8 @@ bool Run(const Bytes& input, long index) {
   if (failure == nullptr) return true;
   const std::string file = "fuzz-failure-" + std::to_string(index);
   std::ofstream(file, std::ios::binary) << input;
-  std::fprintf(stderr, "fuzz: input %ld (%zu bytes, written to %s): %s%s%s\n", index,
-               input.size(), file.c_str(), failure, what.empty() ? "" : ": ", what.c_str());
+  std::fprintf(stderr, "fuzz: input %ld (%zu bytes, written to %s): %s%s%s\n", index, input.size(),
+               file.c_str(), failure, what.empty() ? "" : ": ", what.c_str());
   return false;
 }
 

@@ -4,8 +4,8 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -219,8 +219,7 @@ TEST(ReportTest, DamagedLogsAreBadInputAndTakeThePageFromBeforeWithThem) {
   testing::WriteSyntheticRun(dir);
   fs::remove(fs::path(dir) / "torque.csv");
   EXPECT_EQ(InputError(dir), (fs::path(dir) / "torque.csv").string() + ": missing, but " +
-                                 (fs::path(dir) / "summary.json").string() +
-                                 " has a simulation");
+                                 (fs::path(dir) / "summary.json").string() + " has a simulation");
   testing::WriteSyntheticRun(dir);
   nlohmann::json summary = testing::SyntheticSummary({});
   summary["simulation"]["simulated_time_s"] = 100.0;

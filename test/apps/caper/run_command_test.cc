@@ -108,9 +108,8 @@ TEST(RunCommandTest, ForwardHopEndToEnd) {
     fs::copy(out, mixed, fs::copy_options::recursive);
     fs::remove(mixed / ".caper.lock");
     std::string yaml = caper::testing::ReadFileText(mixed / "task.yaml");
-    const std::string name = nlohmann::json::parse(RunCaper("simulate " + out.string() +
-                                                            " --json")
-                                                       .out)["task"];
+    const std::string name =
+        nlohmann::json::parse(RunCaper("simulate " + out.string() + " --json").out)["task"];
     yaml.replace(yaml.find("name: " + name), 6 + name.size(), "name: another_task");
     std::ofstream(mixed / "task.yaml") << yaml;
     const CliResult r = RunCaper("simulate " + mixed.string());

@@ -70,7 +70,8 @@ TEST(Primitives, ZeroOrderHoldSamplesATrajectory) {
   auto diagram = builder.Build();
   Simulator simulator(*diagram);
   simulator.AdvanceTo(0.5);
-  const VectorLog& samples = log->GetLog(diagram->GetSubsystemContext(*log, simulator.get_context()));
+  const VectorLog& samples =
+      log->GetLog(diagram->GetSubsystemContext(*log, simulator.get_context()));
   ASSERT_EQ(samples.num_samples(), 50);
   for (int i = 0; i < 50; ++i) {
     // At t = 0.1 k the hold has just sampled (publishes run after updates).
@@ -110,7 +111,8 @@ TEST(Primitives, PerStepLogRecordsEveryStep) {
   auto diagram = builder.Build();
   Simulator simulator(*diagram);
   simulator.AdvanceTo(1.0);
-  const VectorLog& samples = log->GetLog(diagram->GetSubsystemContext(*log, simulator.get_context()));
+  const VectorLog& samples =
+      log->GetLog(diagram->GetSubsystemContext(*log, simulator.get_context()));
   // At initialization, then after each of the 4 steps (0.25, 0.5, 0.75, 1.0).
   ASSERT_EQ(samples.num_samples(), 5);
   EXPECT_EQ(samples.time(4), 1.0);

@@ -69,11 +69,9 @@ TEST(FixedStepOrder, ARestartAfterAnInputStepIntegratesTheNewInput) {
     s.fixed_step = 0.1;
     ArkodeIntegrator integrator(s, ArkodeIntegrator::Method::kExplicit, table);
     double u = 1.0;
-    integrator.Initialize(
-        [&u](double, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd> xdot) {
-          xdot[0] = u;
-        },
-        0.0, Eigen::VectorXd::Zero(1));
+    integrator.Initialize([&u](double, const Eigen::Ref<const Eigen::VectorXd>&,
+                               Eigen::Ref<Eigen::VectorXd> xdot) { xdot[0] = u; },
+                          0.0, Eigen::VectorXd::Zero(1));
     Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
     for (int k = 1; k <= 10; ++k) integrator.IntegrateTo(0.1 * k, &x);
     EXPECT_NEAR(x[0], 1.0, 1e-12);

@@ -193,12 +193,12 @@ TEST(UrdfParser, LoopsAndDeepNestingAreRefused) {
               R"(<joint name="loop" type="revolute"><parent link="a"/><child link="b"/>
     <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
 )");
-  EXPECT_EQ(ErrorOf(loop), "test.urdf: link 'b' is the child of two joints ('loop' and "
-                           "'z_joint'): a URDF must be a tree");
+  EXPECT_EQ(ErrorOf(loop),
+            "test.urdf: link 'b' is the child of two joints ('loop' and "
+            "'z_joint'): a URDF must be a tree");
   std::string deep = "<robot name=\"r\">";
   for (int i = 0; i < 100000; ++i) deep += "<a>";
-  EXPECT_EQ(ErrorOf(deep),
-            "test.urdf: malformed XML at line 1: elements nested deeper than 100");
+  EXPECT_EQ(ErrorOf(deep), "test.urdf: malformed XML at line 1: elements nested deeper than 100");
 }
 
 TEST(UrdfParser, UnknownJointType) {

@@ -20,7 +20,7 @@ constexpr double kPi = std::numbers::pi;
 const char* const kValid =
     "name: hop\n"                                                                            // 1
     "description: a small hop\n"                                                             // 2
-    "feet: [FL, FR]\n"                                                                         // 3
+    "feet: [FL, FR]\n"                                                                       // 3
     "start: {position: [0, 0, 0.3]}\n"                                                       // 4
     "target:\n"                                                                              // 5
     "  position: [0.5, 0, 0.3]\n"                                                            // 6
@@ -28,21 +28,21 @@ const char* const kValid =
     "platforms:\n"                                                                           // 8
     "  - {name: step, center: [2, 0, 0.1], size: [1, 1, 0.2]}\n"                             // 9
     "schedule:\n"                                                                            // 10
-    "  - {name: both, feet: [FL, FR], knots: 10, duration: [0.2, 0.6], initial: 0.4}\n"        // 11
-    "  - {name: left, feet: [FL], knots: 5, duration: [0.1, 0.3]}\n"                          // 12
+    "  - {name: both, feet: [FL, FR], knots: 10, duration: [0.2, 0.6], initial: 0.4}\n"      // 11
+    "  - {name: left, feet: [FL], knots: 5, duration: [0.1, 0.3]}\n"                         // 12
     "  - {name: flight, feet: [], knots: 8, duration: [0.1, 0.5], initial: 0.25}\n"          // 13
     "total_time: [0.5, 1.2]\n"                                                               // 14
     "friction: 0.8\n"                                                                        // 15
     "normal_force: [2, 100]\n"                                                               // 16
     "clearance: {body: 0.05, foot: 0.01}\n"                                                  // 17
     "foot_workspaces:\n"                                                                     // 18
-    "  - {foot: FL, center: [0, 0.1, -0.3], radius: 0.1}\n"                                   // 19
-    "  - {foot: FR, center: [0, -0.1, -0.3], radius: 0.1}\n"                                  // 20
+    "  - {foot: FL, center: [0, 0.1, -0.3], radius: 0.1}\n"                                  // 19
+    "  - {foot: FR, center: [0, -0.1, -0.3], radius: 0.1}\n"                                 // 20
     "weights: {angular_velocity: 2, force: 0.001, rotation: 20, touchdown_velocity: 0.4}\n"  // 21
     "taylor_exponential: true\n"                                                             // 22
     "full_body:\n"                                                                           // 23
     "  pre_landing_knots: 7\n"                                                               // 24
-    "  final_joint_angles: [0.1, 0.2, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0.4]\n"                        // 25
+    "  final_joint_angles: [0.1, 0.2, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0.4]\n"                   // 25
     "  weights: {configuration: 3, torque: 0.01, terminal: 30}\n"                            // 26
     "  min_normal_force: 4\n"                                                                // 27
     "  joint_friction: true\n"                                                               // 28
@@ -358,8 +358,9 @@ TEST(JumpTaskLoaderTest, SizesAreBoundedBeforeAllocation) {
   std::filesystem::remove_all(dir);
   std::string list = "  final_joint_angles: [0";
   for (int i = 0; i < kMaxListLength; ++i) list += ", 0";
-  EXPECT_EQ(ErrorOf(WithLine(25, list + "]")),
-            "t.yaml:25: full_body.final_joint_angles: a list of 1001 items, over the limit of 1000");
+  EXPECT_EQ(
+      ErrorOf(WithLine(25, list + "]")),
+      "t.yaml:25: full_body.final_joint_angles: a list of 1001 items, over the limit of 1000");
 }
 
 TEST(JumpTaskLoaderTest, LoadTaskTakesNamesOrPaths) {
