@@ -316,9 +316,10 @@ std::vector<XmlJoint> ScanJoints(const std::string& xml, const std::string& sour
     if (end >= xml.size()) fail(tag_start, "unterminated tag");
     std::string body = xml.substr(pos + 1, end - pos - 1);
     pos = end + 1;
+    // "</>" is closing, not also self-closing (its one '/' must not be removed twice).
     const bool closing = !body.empty() && body[0] == '/';
-    const bool self_closing = !body.empty() && body.back() == '/';
     if (closing) body.erase(0, 1);
+    const bool self_closing = !closing && !body.empty() && body.back() == '/';
     if (self_closing) body.pop_back();
     const std::size_t name_end = body.find_first_of(" \t\r\n");
     const std::string name = body.substr(0, name_end);

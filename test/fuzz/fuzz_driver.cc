@@ -6,7 +6,8 @@
 // libFuzzer it is not guided by coverage, so it explores less per input; it needs no clang and
 // runs in the ordinary build, under the sanitizers too (scripts/test --sanitize). An input that
 // throws what the target does not accept, or takes over 10 s, is written to fuzz-failure-<n> in
-// the working folder and the driver exits 1.
+// the working folder and the driver exits 1; each input is written to fuzz_TARGET.current-input
+// before it runs, so that a crash or a sanitizer's abort leaves the input that caused it.
 
 #include <algorithm>
 #include <chrono>
@@ -73,7 +74,12 @@ Bytes Mutate(Bytes input, const std::vector<Bytes>& corpus, std::mt19937_64& rng
   return input;
 }
 
+// Where each input is written before it runs: after a crash or a sanitizer's abort, the input
+// that caused it (the driver cannot catch those).
+std::string g_current_path;
+
 bool Run(const Bytes& input, long index) {
+  std::ofstream(g_current_path, std::ios::binary | std::ios::trunc) << input;
   const auto start = std::chrono::steady_clock::now();
   const char* failure = nullptr;
   std::string what;
@@ -135,6 +141,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s [--runs N] [--seed S] [--max-len BYTES] CORPUS...\n", argv[0]);
     return 2;
   }
+  g_current_path = std::filesystem::path(argv[0]).filename().string() + ".current-input";
   const auto start = std::chrono::steady_clock::now();
   long index = 0;
   for (const Bytes& input : corpus) {

@@ -138,7 +138,7 @@ TEST(DiagramBuilderErrors, BuilderUsedAfterBuild) {
   DiagramBuilder builder("once");
   auto* a = builder.AddNamedSystem("a", std::make_unique<Gain>(1, 1.0));
   auto* b = builder.AddNamedSystem("b", std::make_unique<Gain>(1, 1.0));
-  builder.Build();
+  const auto diagram = builder.Build();  // owns a and b, which the Connect below names
   EXPECT_EQ(ErrorOf([&] { builder.Build(); }),
             "DiagramBuilder::Build: builder 'once' has already built its diagram; use a new "
             "DiagramBuilder");

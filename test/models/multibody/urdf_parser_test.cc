@@ -133,6 +133,13 @@ TEST(UrdfParser, MalformedXml) {
             0u);
 }
 
+// Found by the fuzzer under AddressSanitizer: "</>" was taken as closing and self-closing, and
+// its one '/' removed twice (out of bounds).
+TEST(UrdfParser, AnEmptyClosingTagIsMalformed) {
+  EXPECT_EQ(ErrorOf("<robot name=\"r\"><link name=\"a\"></></robot>"),
+            "test.urdf: malformed XML at line 1: empty tag name");
+}
+
 TEST(UrdfParser, InvalidUrdf) {
   EXPECT_EQ(ErrorOf("<robot name=\"r\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\">"
                     "<parent link=\"a\"/><child link=\"missing\"/></joint></robot>")
