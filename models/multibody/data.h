@@ -8,6 +8,7 @@
 // v[i], a[i] are body i's spatial velocity/acceleration in body i's frame (linear first); a_gf[i]
 // is the acceleration with gravity folded in (a - g), as used by the inverse dynamics.
 
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -40,6 +41,16 @@ class DataTpl {
   // joint (S = I) the Cholesky factor of D = IA instead of D^-1.
   std::vector<Matrix6<T>> IA, U, Dinv;
   std::vector<Eigen::LLT<Matrix6<T>>> D_llt;
+  // A default LLT leaves its status uninitialized, which copying a Data (a plant's workspace)
+  // would read: for double each starts as the factor of the identity (Eigen's LLT does not
+  // compute for AutoDiff scalars, whose Data are not copied).
+  static std::vector<Eigen::LLT<Matrix6<T>>> FactoredIdentities(int n) {
+    std::vector<Eigen::LLT<Matrix6<T>>> out(static_cast<std::size_t>(n));
+    if constexpr (std::is_floating_point_v<T>) {
+      for (auto& llt : out) llt.compute(Matrix6<T>::Identity());
+    }
+    return out;
+  }
   std::vector<Vector6<T>> pA, c, u;
   /// Each body's spatial inertia as a 6x6 matrix (the model's, in the body frame): ABA's
   /// starting articulated inertia, made once.
@@ -81,7 +92,7 @@ DataTpl<T>::DataTpl(const Model& model)
       IA(model.njoints, Matrix6<T>::Zero()),
       U(model.njoints, Matrix6<T>::Zero()),
       Dinv(model.njoints, Matrix6<T>::Zero()),
-      D_llt(model.njoints),
+      D_llt(FactoredIdentities(model.njoints)),
       pA(model.njoints, Vector6<T>::Zero()),
       c(model.njoints, Vector6<T>::Zero()),
       u(model.njoints, Vector6<T>::Zero()),
