@@ -23,11 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The whole file or none of it: a full disk or an interruption never leaves half a page.
-void WriteFile(const fs::path& path, const std::string& text) {
-  WriteFileAtomically(path.string(), text);
-}
-
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -76,14 +71,15 @@ ReportResult WriteReport(const std::string& run_dir, const ReportOptions& option
       std::vector<std::string> scripts;
       if (!plots.empty()) {
         scripts.push_back((plots_dir / "plots.gp").string());
-        WriteFile(scripts.back(), PlotsScript(plots, run.task, plots_dir.string()));
+        WriteFileAtomically(scripts.back(), PlotsScript(plots, run.task, plots_dir.string()));
       }
       if (frames) {
         SnapshotStripOptions strip;
         strip.count = options.snapshots;
         scripts.push_back((plots_dir / "snapshots.gp").string());
-        WriteFile(scripts.back(),
-                  SnapshotStripScript(*frames, run, (plots_dir / "snapshots.png").string(), strip));
+        WriteFileAtomically(
+            scripts.back(),
+            SnapshotStripScript(*frames, run, (plots_dir / "snapshots.png").string(), strip));
       }
       RunGnuplot(options.gnuplot, scripts);
       for (const std::string& name : png_names) {
@@ -98,8 +94,9 @@ ReportResult WriteReport(const std::string& run_dir, const ReportOptions& option
   if (options.html) {
     const fs::path html = fs::path(run_dir) / "report.html";
     try {
-      WriteFile(html, RenderHtmlPage(run, plots, frames.get(), peaks, result.verdict, png_names,
-                                     strip_png));
+      // The whole page or none of it: a full disk never leaves half a page.
+      WriteFileAtomically(html.string(), RenderHtmlPage(run, plots, frames.get(), peaks,
+                                                        result.verdict, png_names, strip_png));
     } catch (const std::exception&) {
       std::error_code ignored;
       fs::remove(html, ignored);  // not the page of an earlier run of this folder either

@@ -1,6 +1,5 @@
 #include "apps/caper/ablate_command.h"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -42,10 +41,6 @@ JumpRunOptions ToJumpRunOptions(const AblateArguments& a) {
   o.use_cache = !a.no_cache;
   o.full_body_max_wall_time_s = a.max_solve_time;
   return o;
-}
-
-void WriteText(const std::string& path, const std::string& text) {
-  WriteFileAtomically(path, text);
 }
 
 int Ablate(const AblateArguments& a) {
@@ -104,8 +99,8 @@ int Ablate(const AblateArguments& a) {
   table.json["knot_scale"] = args.knot_scale;
   table.json["dt_s"] = args.dt > 0.0 ? args.dt : task.full_body.dt;
   const std::string markdown = ablation::ToMarkdown(table);
-  WriteText(args.out + "/ablation.json", table.json.dump(2) + "\n");
-  WriteText(args.out + "/ablation.md", markdown);
+  WriteFileAtomically(args.out + "/ablation.json", table.json.dump(2) + "\n");
+  WriteFileAtomically(args.out + "/ablation.md", markdown);
   if (a.json) {
     std::cout << table.json.dump(2) << "\n";
   } else {

@@ -67,18 +67,19 @@ const VectorX<T>& AbaImpl(const Model& model, DataTpl<T>& data, const VectorX<T>
       // U = IA S, D = S^T U, u = tau - S^T pA: on a principal axis S picks a column and an entry.
       const int axis = JointAxisIndex(model, i);
       Vector6<T> ucol;
-      T u;
+      T u, d;
       if (axis >= 0) {
         ucol = data.IA[i].col(axis);
         u = tau[iv] - data.pA[i][axis];
+        d = ucol[axis];
       } else {
         const Vector6<T> s = JointAxisMotion(model, i).template cast<T>();
         ucol = data.IA[i] * s;
         u = tau[iv] - s.dot(data.pA[i]);
+        d = s.dot(ucol);
       }
       data.U[i].col(0) = ucol;
-      const T dinv =
-          T(1) / (axis >= 0 ? ucol[axis] : JointAxisMotion(model, i).template cast<T>().dot(ucol));
+      const T dinv = T(1) / d;
       data.Dinv[i](0, 0) = dinv;
       data.u[i][0] = u;
       if (p > 0) {
