@@ -6,6 +6,7 @@
 
 #include "framework/math/so3.h"
 #include "models/a1/a1_parameters.h"
+#include "models/multibody/centroidal.h"
 #include "models/multibody/leg_inverse_kinematics.h"
 #include "optimization/full_body/full_body_reference.h"
 #include "systems/controllers/leg_kinematics.h"
@@ -70,6 +71,7 @@ void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerO
   std::vector<int> foot_frames;
   for (const std::string& name : options.foot_frames) foot_frames.push_back(model.FrameIndex(name));
   multibody::Data data(model);
+  const opt::JointPlan unedited = *plan;
   Eigen::VectorXd q = q_end;
   for (int k = first; k < n; ++k) {
     const double s = std::min(1.0, (k - first + 1) / ramp_knots);
@@ -85,6 +87,58 @@ void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerO
     plan->q.col(k).tail(plan->num_joints()) = q.tail(plan->num_joints());
     for (int f = 0; f < legs.num_feet(); ++f) {
       plan->foot_positions.col(k).segment<3>(3 * f) = legs.foot_position(f);
+    }
+  }
+  KeepFlightMomentum(model, options.foot_frames, unedited, first, plan);
+}
+
+void KeepFlightMomentum(const multibody::Model& model, const std::vector<std::string>& foot_frames,
+                        const opt::JointPlan& unedited, int first, opt::JointPlan* plan) {
+  const int n = plan->num_knots();
+  const int nj = plan->num_joints();
+  if (first < 1 || first >= n || nj != model.nv - 6 || unedited.num_knots() != n ||
+      unedited.q.rows() != plan->q.rows()) {
+    throw std::invalid_argument("KeepFlightMomentum: knot " + std::to_string(first) +
+                                " is not inside a plan of " + std::to_string(n) +
+                                " knots, or the plans' sizes are not the model's");
+  }
+  multibody::Data data(model);
+  const double dt = plan->dt;
+  Eigen::VectorXd q(model.nq), v(model.nv);
+  for (int k = first; k < n; ++k) {
+    const multibody::Vector6<double> momentum =
+        multibody::CentroidalMomentum(model, data, unedited.q.col(k), unedited.v.col(k));
+    const Eigen::Vector3d com = data.com;
+    q = plan->q.col(k);
+    v.tail(nj) = (plan->q.col(k).tail(nj) - plan->q.col(k - 1).tail(nj)) / dt;
+    v.head<6>() = plan->v.col(k).head<6>();
+    const Eigen::Vector4d previous_quaternion = plan->q.col(k - 1).segment<4>(3);
+    const Eigen::Matrix3d previous = math::QuaternionToRotation(previous_quaternion);
+    // The base velocity that gives the knot its momentum, with the orientation stepped by it
+    // from the previous knot (R_k = R_{k−1} Exp(ω_k dt), the transcription's step): a fixed point
+    // in ω, which moves R_k by ω dt, a few hundredths of a radian, so it converges in a few steps.
+    for (int iteration = 0; iteration < 20; ++iteration) {
+      Eigen::Vector4d quaternion =
+          math::RotationToQuaternion(Eigen::Matrix3d(previous * math::Exp(v.segment<3>(3) * dt)));
+      if (quaternion.dot(plan->q.col(k).segment<4>(3)) < 0.0) quaternion = -quaternion;
+      q.segment<4>(3) = quaternion;
+      const multibody::Matrix6X<double>& ag = multibody::CentroidalMomentumMatrix(model, data, q);
+      q.head<3>() += com - data.com;  // A_g does not depend on the base position
+      const multibody::Vector6<double> base =
+          ag.leftCols<6>().partialPivLu().solve(momentum - ag.rightCols(nj) * v.tail(nj));
+      const double change = (base - v.head<6>()).lpNorm<Eigen::Infinity>();
+      v.head<6>() = base;
+      if (change < 1e-12) break;
+    }
+    plan->q.col(k) = q;
+    plan->v.col(k) = v;
+  }
+  LegKinematics legs(model, foot_frames);
+  for (int k = first; k < n; ++k) {
+    legs.Update(plan->q.col(k));
+    for (int f = 0; f < legs.num_feet(); ++f) {
+      plan->foot_velocities.col(k).segment<3>(3 * f) =
+          legs.FootVelocity(f, plan->v.col(k).tail(nj));
     }
   }
 }

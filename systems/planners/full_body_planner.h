@@ -38,10 +38,24 @@ opt::FullBodyResult PlanFullBody(const multibody::Model& model, const opt::JumpT
 /// segment (posing_time) the foot references move, ramping in over half the segment, to the
 /// landing posture's foot positions plus the extension, and the joint references follow by the
 /// legs' inverse kinematics (multibody::SolveLegInverseKinematics: Newton on each 3-joint leg,
-/// clamped to the joint limits). Joint velocity references stay zero there. Does nothing if the
-/// extension is zero. Throws std::invalid_argument if the plan's feet are not the model's legs.
+/// clamped to the joint limits); then the trunk answers the legs (KeepFlightMomentum), as it does
+/// in flight. Does nothing if the extension is zero. Throws std::invalid_argument if the plan's
+/// feet are not the model's legs.
 void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerOptions& options,
                            opt::JointPlan* plan);
+
+/// After the joints of knots first..N of a plan in flight were edited (`unedited` the plan before):
+/// each knot's joint rates
+/// become the edit's differences (q̇_k = (q_k − q_{k−1})/dt, the transcription's step), and the
+/// base takes what keeps the plan's COM and centroidal momentum at the knot: its velocity solves
+/// A_g(q_k) v_k = h_k (the unedited knot's), its orientation steps from the previous knot's by that
+/// velocity (R_k = R_{k−1} Exp(ω_k dt)), its position puts the COM back; the foot velocity
+/// references follow the joint rates. Moving the legs in flight moves the trunk the other way:
+/// without this the edited plan's COM left gravity's parabola (opt::CheckPlanPhysics).
+/// `foot_frames`: the model's foot frames in the plan's foot order. Throws std::invalid_argument if
+/// `first` is not inside the plan (1..N) or the plan's joints are not the model's.
+void KeepFlightMomentum(const multibody::Model& model, const std::vector<std::string>& foot_frames,
+                        const opt::JointPlan& unedited, int first, opt::JointPlan* plan);
 
 /// The second block of Fig. 2: solves the full-body trajectory optimization (§II-C, problem (5))
 /// for its task, referenced and initialized from the SRB plan on its input, and offers the joint

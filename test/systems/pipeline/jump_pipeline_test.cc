@@ -7,7 +7,9 @@
 #include "framework/primitives/constant_value_source.h"
 #include "models/a1/a1_parameters.h"
 #include "models/multibody/center_of_mass.h"
+#include "models/multibody/centroidal.h"
 #include "optimization/full_body/full_body_reference.h"
+#include "optimization/full_body/plan_physics.h"
 #include "systems/controllers/leg_kinematics.h"
 #include "systems/pipeline/jump_simulation.h"
 #include "systems/planners/full_body_planner.h"
@@ -113,6 +115,55 @@ TEST(ApplyLandingExtensionTest, FeetMoveAlongTheImpactVelocityAndJointsFollow) {
   options.landing_extension_time = 0.0;
   ApplyLandingExtension(model, options, &unchanged);
   EXPECT_EQ(unchanged.q, before.q);
+}
+
+// A rigid flight (joints still, trunk level, the COM on gravity's parabola) obeys physics; the
+// landing extension moves its legs from T_posing on, and the trunk answers them: the COM stays on
+// the parabola at every knot, the centroidal momentum stays what it was, the joint rates are the
+// edit's differences, and the base has moved against the feet.
+TEST(ApplyLandingExtensionTest, TheTrunkAnswersTheLegsSoTheFlightStaysBallistic) {
+  const auto plant = MakeA1Plant();
+  const multibody::Model& model = plant->model();
+  const a1::A1Parameters a1;
+  const Eigen::VectorXd q0 = A1RestingConfiguration(*plant, a1.standing_leg_pose, 0.3);
+  opt::JointPlan plan = HoldPlan(model, q0, 21);
+  plan.posing_time = 0.1;
+  const Eigen::Vector3d v0(1.5, -0.5, 1.0);
+  for (int k = 0; k < plan.num_knots(); ++k) {
+    const double t = k * plan.dt;
+    plan.q.col(k).head<3>() = q0.head<3>() + v0 * t + 0.5 * t * t * model.gravity;
+    plan.v.col(k).head<3>() = v0 + t * model.gravity;  // base frame = world (level trunk)
+  }
+  ASSERT_TRUE(opt::CheckPlanPhysics(model, plan).ok);
+  const opt::JointPlan before = plan;
+  FullBodyPlannerOptions options;
+  options.landing_extension_time = 0.03;
+  options.max_landing_extension = 0.06;
+  ApplyLandingExtension(model, options, &plan);
+
+  const opt::PlanPhysics physics = opt::CheckPlanPhysics(model, plan);
+  EXPECT_TRUE(physics.ok);
+  EXPECT_LT(physics.max_vertical_error, 1e-9);
+  EXPECT_LT(physics.max_horizontal_acceleration, 1e-6);
+  multibody::Data data(model);
+  for (int k = 0; k < plan.num_knots(); ++k) {
+    const multibody::Vector6<double> h_before =
+        multibody::CentroidalMomentum(model, data, before.q.col(k), before.v.col(k));
+    const Eigen::Vector3d com_before = data.com;
+    const multibody::Vector6<double> h_after =
+        multibody::CentroidalMomentum(model, data, plan.q.col(k), plan.v.col(k));
+    EXPECT_LT((data.com - com_before).norm(), 1e-12) << "knot " << k;
+    EXPECT_LT((h_after - h_before).norm(), 1e-9) << "knot " << k;
+    if (k > 10) {
+      const Eigen::VectorXd rates = (plan.q.col(k).tail(12) - plan.q.col(k - 1).tail(12)) / plan.dt;
+      EXPECT_LT((plan.v.col(k).tail(12) - rates).norm(), 1e-12) << "knot " << k;
+    }
+  }
+  // The feet swing forward (along the horizontal velocity), the trunk back.
+  const Eigen::Vector3d shift = plan.q.col(20).head<3>() - before.q.col(20).head<3>();
+  EXPECT_LT(shift.head<2>().dot(v0.head<2>()), -1e-3 * v0.head<2>().norm());
+  EXPECT_GT((plan.v.col(15).tail(12)).norm(), 0.1);  // the ramp moves the joints
+  EXPECT_THROW(KeepFlightMomentum(model, kA1FootFrames, before, 0, &plan), std::invalid_argument);
 }
 
 // The whole Fig. 2 loop on a plan that only holds the standing posture: the detector hands over
