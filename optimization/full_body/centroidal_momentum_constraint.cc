@@ -17,10 +17,12 @@ bool SharesKnot(const CentroidalMomentumConstraint::Knot& previous,
 
 CentroidalMomentumConstraint::CentroidalMomentumConstraint(
     std::string name, std::vector<std::string> variable_sets,
-    std::shared_ptr<const FullBodyKnotData> data, std::vector<Knot> knots)
-    : ConstraintSet(std::move(name), 6 * static_cast<int>(knots.size()), std::move(variable_sets)),
+    std::shared_ptr<const FullBodyKnotData> data, std::vector<Knot> knots, bool com_step)
+    : ConstraintSet(std::move(name), (com_step ? 9 : 6) * static_cast<int>(knots.size()),
+                    std::move(variable_sets)),
       data_(data),
       knots_(std::move(knots)),
+      rows_(com_step ? 9 : 6),
       momentum_(KnotMomentum{data, &velocity_}),
       wrench_(PerStanceFoot<ContactWrench>(data, knots_)),
       work_(*data->model) {
@@ -32,15 +34,15 @@ CentroidalMomentumConstraint::CentroidalMomentumConstraint(
 }
 
 void CentroidalMomentumConstraint::KnotTerms(const Eigen::Ref<const Eigen::VectorXd>& x, int k,
-                                             int q, int v, Vector6& h, Jacobian6* jx,
+                                             int q, int v, Vector9& hc, Jacobian9* jx,
                                              Jacobian6* jv) const {
   velocity_ = x.segment<18>(v);
   x_in_ = x.segment<18>(q);
   if (jx == nullptr) {
-    momentum_.Value(k, x_in_, h);
+    momentum_.Value(k, x_in_, hc);
     return;
   }
-  momentum_.ValueAndJacobian(k, x_in_, h, *jx);
+  momentum_.ValueAndJacobian(k, x_in_, hc, *jx);
   *jv = multibody::CentroidalMomentumMatrix(*data_->model, work_,
                                             data_->Configuration<double>(k, x_in_));
 }
@@ -53,7 +55,8 @@ void CentroidalMomentumConstraint::GatherWrench(const Eigen::Ref<const Eigen::Ve
 
 void CentroidalMomentumConstraint::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& x_local,
                                             Eigen::Ref<Eigen::VectorXd> g) const {
-  const Eigen::Vector3d weight = data_->model->TotalMass() * data_->model->gravity;
+  const double mass = data_->model->TotalMass();
+  const Eigen::Vector3d weight = mass * data_->model->gravity;
   for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
     const Knot& knot = knots_[j];
     if (j > 0 && SharesKnot(knots_[j - 1], knot)) {
@@ -62,14 +65,19 @@ void CentroidalMomentumConstraint::Evaluate(const Eigen::Ref<const Eigen::Vector
       KnotTerms(x_local, knot.interval, knot.q, knot.v, h0_, nullptr, nullptr);
     }
     KnotTerms(x_local, knot.interval + 1, knot.q_next, knot.v_next, h1_, nullptr, nullptr);
-    out_ = (h1_ - h0_) / data_->Dt(knot.interval);
+    const double dt = data_->Dt(knot.interval);
+    out_ = (h1_.head<6>() - h0_.head<6>()) / dt;
     out_.head<3>() -= weight;
     for (int s = 0; s < static_cast<int>(knot.forces.size()); ++s) {
       GatherWrench(x_local, knot, s);
       wrench_.Value(wrench_entry_[j] + s, wrench_in_, wrench_out_);
       out_ -= wrench_out_;
     }
-    g.segment<6>(6 * j) = out_;
+    g.segment<6>(rows_ * j) = out_;
+    if (rows_ == 9) {
+      g.segment<3>(rows_ * j + 6) =
+          h1_.tail<3>() - h0_.tail<3>() - (0.5 * dt / mass) * (h0_.head<3>() + h1_.head<3>());
+    }
   }
 }
 
@@ -77,8 +85,8 @@ SparsityPattern CentroidalMomentumConstraint::JacobianPattern() const {
   SparsityPattern pattern;
   for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
     const Knot& k = knots_[j];
-    const int row = 6 * j;
-    for (int r = 0; r < 6; ++r) {
+    const int row = rows_ * j;
+    for (int r = 0; r < rows_; ++r) {
       for (const int first : {k.q, k.v, k.q_next, k.v_next}) {
         for (int c = 0; c < 18; ++c) pattern.push_back({row + r, first + c});
       }
@@ -94,10 +102,12 @@ SparsityPattern CentroidalMomentumConstraint::JacobianPattern() const {
 
 void CentroidalMomentumConstraint::EvaluateJacobian(
     const Eigen::Ref<const Eigen::VectorXd>& x_local, Eigen::Ref<Eigen::VectorXd> values) const {
+  const double mass = data_->model->TotalMass();
   Eigen::Index v = 0;
   for (int j = 0; j < static_cast<int>(knots_.size()); ++j) {
     const Knot& knot = knots_[j];
-    const double inv_dt = 1.0 / data_->Dt(knot.interval);
+    const double dt = data_->Dt(knot.interval);
+    const double inv_dt = 1.0 / dt;
     if (j > 0 && SharesKnot(knots_[j - 1], knot)) {
       jx0_ = jx1_;
       jv0_ = jv1_;
@@ -111,6 +121,15 @@ void CentroidalMomentumConstraint::EvaluateJacobian(
       for (int c = 0; c < 18; ++c) values[v++] = -jv0_(r, c) * inv_dt;
       for (int c = 0; c < 18; ++c) values[v++] = jx1_(r, c) * inv_dt;
       for (int c = 0; c < 18; ++c) values[v++] = jv1_(r, c) * inv_dt;
+    }
+    if (rows_ == 9) {  // the COM step: c rows 6-8 of [h; c], l rows 0-2
+      const double s = 0.5 * dt / mass;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 18; ++c) values[v++] = -jx0_(6 + r, c) - s * jx0_(r, c);
+        for (int c = 0; c < 18; ++c) values[v++] = -s * jv0_(r, c);
+        for (int c = 0; c < 18; ++c) values[v++] = jx1_(6 + r, c) - s * jx1_(r, c);
+        for (int c = 0; c < 18; ++c) values[v++] = -s * jv1_(r, c);
+      }
     }
     for (int s = 0; s < static_cast<int>(knot.forces.size()); ++s) {
       GatherWrench(x_local, knot, s);

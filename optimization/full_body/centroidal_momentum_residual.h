@@ -12,7 +12,13 @@
 // sideways impulse"). Differencing h itself is exact for any motion between the knots: only the
 // contact impulse is approximated (F_s held over the interval, its arm at q_k), and in flight the
 // momentum is conserved exactly at the knots.
-// KnotMomentum: h at one knot (CentroidalMomentumConstraint differences it). ContactWrench:
+// With com_step (CentroidalMomentumConstraint) the base position follows the COM too:
+//   c(q_{k+1}) − c(q_k) − dt (l_k + l_{k+1}) / (2m) = 0,   l the linear part of h,
+// in place of the base-position rows of the configuration update (integration_residual.h). Those
+// move the base by v_{k+1}'s body velocity, which agrees with the COM's momentum only to O(dt).
+// With l linear in time in flight (the balance above), the trapezoid puts the knots' COM on the
+// exact parabola of gravity (an option, off by default: FullBodyOptions::com_step).
+// KnotMomentum: h and c at one knot (CentroidalMomentumConstraint differences them). ContactWrench:
 // inputs [x_k; F_s] (21), output the wrench [F; (p_s − c) × F], with p_s the foot frame's origin
 // (where the RNEA rows apply F_s too).
 
@@ -27,13 +33,13 @@
 
 namespace caper::opt {
 
-/// h(q_k, v_k) of one knot, a function of x_k (18 inputs) at the knot's velocity `*velocity`
-/// (∂h/∂v is the centroidal momentum matrix A_g(q_k), computed directly: AutoDiff over x_k only is
-/// a quarter of the cost of differentiating the interval's 72 inputs at once). The call's knot
-/// argument is the transcription knot k.
+/// [h(q_k, v_k); c(q_k)] of one knot, a function of x_k (18 inputs) at the knot's velocity
+/// `*velocity` (∂h/∂v is the centroidal momentum matrix A_g(q_k), computed directly: AutoDiff over
+/// x_k only is a quarter of the cost of differentiating the interval's 72 inputs at once). The
+/// call's knot argument is the transcription knot k.
 struct KnotMomentum {
   static constexpr int kInputSize = kFbKnotSize;
-  static constexpr int kOutputSize = 6;
+  static constexpr int kOutputSize = 9;
 
   std::shared_ptr<const FullBodyKnotData> data;
   const Eigen::Matrix<double, kFbVelocitySize, 1>* velocity = nullptr;
@@ -44,7 +50,9 @@ struct KnotMomentum {
     const multibody::Model& model = *data->model;
     const multibody::VectorX<T> q = data->Configuration<T>(k, x);
     const multibody::VectorX<T> v = velocity->template cast<T>();
-    y = multibody::CentroidalMomentum(model, FullBodyWorkspace<T>(model), q, v);
+    multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
+    y.template head<6>() = multibody::CentroidalMomentum(model, work, q, v);  // fills work.com
+    y.template tail<3>() = work.com;
   }
 };
 

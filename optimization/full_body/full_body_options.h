@@ -23,13 +23,12 @@ enum class FullBodyInitialGuess {
 
 /// The six base rows of the dynamics (4) in the transcription.
 enum class FullBodyBaseDynamics {
-  /// The RNEA's base rows at (q_k, v_k, a_k), as the joint rows (the default).
+  /// The RNEA's base rows at (q_k, v_k, a_k), as the joint rows (these options' default; the
+  /// exact Hessian needs it).
   kNewtonEuler,
   /// The centroidal momentum balance over each interval (centroidal_momentum_residual.h): exact
-  /// momentum conservation in flight at the knots, so the plant then has the plan's momentum. Not
-  /// the default: at 10 ms knots, with world_frame_step, fewer of the eight jumps land, the double
-  /// backflip does not converge and the derivatives cost more (benchmarks/RESULTS.md, "The double
-  /// barrel roll's sideways impulse"); the double flips' tasks ask for it at 5 ms knots.
+  /// momentum conservation in flight at the knots, so the plant then has the plan's momentum.
+  /// What a task gets unless it says full_body.momentum_transcription: false (WithTaskSettings).
   kMomentumBalance,
 };
 
@@ -93,6 +92,13 @@ struct FullBodyOptions {
   /// world frame (exact for a spinning body in free fall; measured together with
   /// kMomentumBalance, see there).
   bool world_frame_step = false;
+  /// With kMomentumBalance: the base position moves with the COM's trapezoid step over the knots'
+  /// linear momenta (centroidal_momentum_residual.h) instead of v_{k+1}'s body velocity, which
+  /// puts a flight's COM on gravity's parabola exactly (PlanPhysics). Off: the body-velocity step
+  /// keeps it within PlanPhysicsBounds already (0.001-0.009 m/s² sideways at 5-10 ms knots), and
+  /// with the step on the flips that land lost 20-37 points under `caper robust`
+  /// (benchmarks/RESULTS.md, "Robustness", plan physics).
+  bool com_step = false;
   /// When the task asks for the momentum transcription (full_body.momentum_transcription),
   /// WithTaskSettings turns on world_frame_step and kMomentumBalance; false keeps these options'
   /// own (an experiment, or exact_hessian, which needs kNewtonEuler).

@@ -421,7 +421,7 @@ void FullBodyTranscription::AddDynamics() {
                          knot.foot_frames, knot.forces});
     }
     program_.AddConstraintSet(std::make_unique<CentroidalMomentumConstraint>(
-        "fb_momentum", sets_, data_, std::move(balance)));
+        "fb_momentum", sets_, data_, std::move(balance), options_.com_step));
   }
   program_.AddConstraintSet(std::make_unique<FullBodyDynamicsConstraint>(
       "fb_dynamics", sets_, data_, std::move(knots),
@@ -440,8 +440,13 @@ void FullBodyTranscription::AddDynamics() {
       inputs(36 + r, k) = v_index(k + 1) + r;
     }
   }
-  program_.AddConstraintSet(MakeNonlinearKnotSet(options_.exact_hessian, "fb_integration", sets_,
-                                                 inputs, std::move(integration)));
+  if (momentum && options_.com_step) {  // fb_momentum moves the base position
+    program_.AddConstraintSet(MakeNonlinearKnotSet(options_.exact_hessian, "fb_integration", sets_,
+                                                   inputs, RotationAndJointStep{integration}));
+  } else {
+    program_.AddConstraintSet(MakeNonlinearKnotSet(options_.exact_hessian, "fb_integration", sets_,
+                                                   inputs, std::move(integration)));
+  }
 }
 
 void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& reference) {
@@ -736,6 +741,8 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
   const JointPlan plan = KnotPlan(x);
   multibody::Data work(model_);
   multibody::Matrix6X<double> jacobian(6, model_.nv);
+  const bool com_step =
+      options_.base_dynamics == FullBodyBaseDynamics::kMomentumBalance && options_.com_step;
   double worst = 0.0;
   for (int k = 0; k < num_intervals_; ++k) {
     const Eigen::VectorXd q = plan.q.col(k);
@@ -780,9 +787,18 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
     const Eigen::VectorXd predicted = options_.world_frame_step
                                           ? KnotStepConfiguration(q, v_next, h, true)
                                           : multibody::Integrate(model_, q, v_next, h);
-    worst = std::max(
-        worst,
-        multibody::Difference(model_, predicted, plan.q.col(k + 1)).lpNorm<Eigen::Infinity>());
+    Eigen::VectorXd step = multibody::Difference(model_, predicted, plan.q.col(k + 1));
+    if (com_step) {
+      // The base moves with the COM: c_{k+1} − c_k − h (l_k + l_{k+1}) / 2m, and the rest of the
+      // step (orientation, joints) as above; Difference's first three rows are the base frame's.
+      const multibody::Vector6<double> start = multibody::CentroidalMomentum(model_, work, q, v);
+      const Eigen::Vector3d com = work.com;
+      const multibody::Vector6<double> end =
+          multibody::CentroidalMomentum(model_, work, plan.q.col(k + 1), v_next);
+      step.head<3>() =
+          work.com - com - (0.5 * h / model_.TotalMass()) * (start.head<3>() + end.head<3>());
+    }
+    worst = std::max(worst, step.lpNorm<Eigen::Infinity>());
   }
   return worst;
 }

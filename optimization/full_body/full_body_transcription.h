@@ -31,15 +31,16 @@ namespace caper::opt {
 /// τ_k (12 per interval), "fb_force" F_s,k (3 per stance foot per interval, world frame).
 ///
 /// Constraints: the dynamics (4) per interval (dynamics_residual.h) and the configuration update
-/// (integration_residual.h); each stance foot held at its contact point (plus the foot radius)
-/// at both knots of every interval it is in stance over (this fixes the initial configuration q_0
-/// together with δ_0 = 0 and the COM row below); v_0 = 0; the initial COM at the reference's; the
-/// pre-landing configuration q_j,k = q_N^d, q̇_j,k = 0 for k ∈ [N − a, N] (which includes the final
-/// configuration, q_j,N = q_N^d); the final base near the SRB touchdown pose (COM and δ_N within
-/// FullBodyOptions' tolerances: the base part of the paper's q_N = q_N^d); joint position limits,
-/// |q̇_j| ≤ q̇_max, |τ| ≤ τ_max (model limits); the friction pyramid and F_min ≤ F_z ≤ F_max;
-/// optionally the voltage envelope; clearance of the links from the terrain and self-collision
-/// (link_geometry.h).
+/// (integration_residual.h; with the momentum balance and FullBodyOptions::com_step, the base
+/// position by the COM's trapezoid step, centroidal_momentum_residual.h); each stance foot held at
+/// its contact point (plus the foot radius) at both knots of every interval it is in stance over
+/// (this fixes the initial configuration q_0 together with δ_0 = 0 and the COM row below); v_0 = 0;
+/// the initial COM at the reference's; the pre-landing configuration q_j,k = q_N^d, q̇_j,k = 0 for k
+/// ∈ [N − a, N] (which includes the final configuration, q_j,N = q_N^d); the final base near the
+/// SRB touchdown pose (COM and δ_N within FullBodyOptions' tolerances: the base part of the paper's
+/// q_N = q_N^d); joint position limits, |q̇_j| ≤ q̇_max, |τ| ≤ τ_max (model limits); the friction
+/// pyramid and F_min ≤ F_z ≤ F_max; optionally the voltage envelope; clearance of the links from
+/// the terrain and self-collision (link_geometry.h).
 ///
 /// Cost (5): Σ_{k=1}^{N−1} ε_q(|c_k − p_ref,k|² + |δ_k|² + |q_j,k − q_N^d|²) + ε_τ Σ_k |τ_k|²
 /// + ε_N(|c_N − p_ref,N|² + |δ_N|² + |q_j,N − q_N^d|²). The initial guess follows the reference
@@ -84,8 +85,9 @@ class FullBodyTranscription {
   /// The same with one column per knot (JointPlan::dt is then the base step only).
   JointPlan KnotPlan(const Eigen::VectorXd& x) const;
   /// The worst residual of (4) (its base rows as the momentum balance with kMomentumBalance) and
-  /// of the integration step at x, recomputed in double from the plan with the model's RNEA,
-  /// FrameJacobian and CentroidalMomentum (independent of the transcription's functors).
+  /// of the integration step at x (its base position as the COM step with com_step), recomputed in
+  /// double from the plan with the model's RNEA, FrameJacobian and CentroidalMomentum (independent
+  /// of the transcription's functors).
   double MaxDynamicsResidual(const Eigen::VectorXd& x) const;
 
  private:

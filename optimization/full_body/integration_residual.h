@@ -103,4 +103,34 @@ struct IntegrationResidual {
   }
 };
 
+/// IntegrationResidual without its base-position rows (15 outputs: orientation, joints), for the
+/// momentum transcription, where the COM's trapezoid step moves the base instead
+/// (CentroidalMomentumConstraint with com_step).
+struct RotationAndJointStep {
+  static constexpr int kInputSize = IntegrationResidual::kInputSize;
+  static constexpr int kOutputSize = IntegrationResidual::kOutputSize - 3;
+  static constexpr auto kHessianInputs = IntegrationResidual::kHessianInputs;
+  static constexpr auto kLinearInputs = IntegrationResidual::kLinearInputs;
+
+  IntegrationResidual step;
+
+  template <class T>
+  void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
+                  Eigen::Matrix<T, kOutputSize, 1>& y) const {
+    Eigen::Matrix<T, IntegrationResidual::kOutputSize, 1> all;
+    step(j, x, all);
+    y = all.template tail<kOutputSize>();
+  }
+
+  void ValueAndJacobian(int j, const Eigen::Matrix<double, kInputSize, 1>& x,
+                        Eigen::Matrix<double, kOutputSize, 1>& y,
+                        Eigen::Matrix<double, kOutputSize, kInputSize>& jacobian) const {
+    Eigen::Matrix<double, IntegrationResidual::kOutputSize, 1> all;
+    Eigen::Matrix<double, IntegrationResidual::kOutputSize, kInputSize> all_jacobian;
+    step.ValueAndJacobian(j, x, all, all_jacobian);
+    y = all.tail<kOutputSize>();
+    jacobian = all_jacobian.bottomRows<kOutputSize>();
+  }
+};
+
 }  // namespace caper::opt

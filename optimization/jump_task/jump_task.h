@@ -63,9 +63,13 @@ struct FullBodySettings {
   /// fine knots only where its last push turns it. Every step in use is an integer multiple of
   /// the smallest, the plan's output step (JointPlan::dt).
   std::vector<std::pair<std::string, double>> phase_dt;
-  /// The transcription for fast flips: the base on SO(3) × R³ and the base rows of (4) as the
-  /// centroidal momentum balance (FullBodyOptions::world_frame_step and kMomentumBalance).
-  bool momentum_transcription = false;
+  /// The base on SO(3) × R³ and the base rows of (4) as the centroidal momentum balance
+  /// (FullBodyOptions::world_frame_step and kMomentumBalance): plans whose flights keep their
+  /// momentum and whose stance momentum follows the planned forces (opt::CheckPlanPhysics).
+  /// false: the base rows as the RNEA's at knot k, whose flights drift by 6-36 % of their angular
+  /// momentum at 10 ms knots, though three jumps land more often with it (benchmarks/RESULTS.md,
+  /// "Robustness", plan physics).
+  bool momentum_transcription = true;
   /// Plan within this fraction of each joint's effort and speed limit (the URDF's), so that the
   /// feedback keeps the rest to correct with: a plan on its limits leaves the controllers none.
   double effort_fraction = 1.0;

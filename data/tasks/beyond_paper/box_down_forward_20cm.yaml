@@ -31,4 +31,8 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
+  # The Newton-Euler base rows: this jump lands more often on their plans than on the momentum
+  # balance's, though their flights drift in angular momentum (`caper robust`, 100 trials:
+  # 64 % against 59 %; benchmarks/RESULTS.md, "Robustness", plan physics).
+  momentum_transcription: false
   pre_landing_knots: 10

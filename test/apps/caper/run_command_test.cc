@@ -60,6 +60,16 @@ TEST(RunCommandTest, ForwardHopEndToEnd) {
     EXPECT_GT(plan.posing_time, 0.0);
   }
   {
+    SCOPED_TRACE("the plan obeys physics (CheckPlanPhysics on the plan the controllers track)");
+    const nlohmann::json& physics = s["full_body"]["physics"];
+    ASSERT_EQ(physics["flights"].size(), 1u);
+    EXPECT_TRUE(physics["ok"].get<bool>()) << physics.dump();
+    EXPECT_LE(physics["max_vertical_error"].get<double>(), 0.01);
+    EXPECT_LE(physics["max_horizontal_acceleration_m_s2"].get<double>(), 0.05);
+    EXPECT_LE(physics["max_angular_momentum_drift"].get<double>(), 0.005);
+    EXPECT_LE(physics["max_stance_force_error"].get<double>(), 0.05);
+  }
+  {
     SCOPED_TRACE("the run folder has the logs at 1 kHz");
     for (const char* file :
          {"summary.json", "task.yaml", "srb_plan.json", "joint_plan.json", "joint_plan.csv",

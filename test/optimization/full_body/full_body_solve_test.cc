@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "models/a1/a1_parameters.h"
+#include "optimization/full_body/plan_physics.h"
 #include "test/optimization/full_body/full_body_test_references.h"
 
 namespace caper::opt {
@@ -102,6 +103,44 @@ TEST(FullBodySolveTest, HopWithKnotStepsPerPhaseSatisfiesDynamicsAndLimits) {
   EXPECT_LE(plan.joint_torques.cwiseAbs().maxCoeff(), a1.max_joint_torque + tol);
   EXPECT_LE(plan.v.bottomRows(12).cwiseAbs().maxCoeff(), a1.max_joint_speed + tol);
   EXPECT_GT(plan.q.row(2).maxCoeff() - plan.q(2, 0), 0.05);
+}
+
+// The momentum transcription's flight obeys physics, checked from the plan with the multibody
+// model (CheckPlanPhysics, not the transcription's residuals): a hop forward that pitches in
+// flight, its legs swinging to the landing posture. The flight's angular momentum is constant and
+// its COM on gravity's parabola within the bounds; with the COM's trapezoid step
+// (FullBodyOptions::com_step) the parabola is exact. The Newton-Euler base rows (the default
+// transcription) break the angular momentum bound on the same hop.
+TEST(FullBodySolveTest, MomentumTranscriptionFlightIsBallistic) {
+  const multibody::Model model = A1Model();
+  const JumpTask task = HopTask(3);
+  FullBodyOptions options = ReducedSolveOptions();
+  options.world_frame_step = true;
+  options.base_dynamics = FullBodyBaseDynamics::kMomentumBalance;
+  const FullBodyReference reference =
+      HopReference(model, 0.16, 0.2, Eigen::Vector3d(0, -0.3, 0), Eigen::Vector3d(0.1, 0.0, 0.0));
+  for (const bool com_step : {false, true}) {
+    options.com_step = com_step;
+    const FullBodyResult result = SolveFullBody(model, task, reference, options);
+    ASSERT_TRUE(result.ok()) << ToString(result.solver.status);
+    EXPECT_LE(result.max_dynamics_residual, 1e-6);
+    const PlanPhysics physics = CheckPlanPhysics(model, result.plan);
+    ASSERT_EQ(physics.flights.size(), 1u);
+    std::printf("com_step %d: vertical %.2e, horizontal %.3f m/s^2, drift %.2e, stance %.3f\n",
+                com_step, physics.max_vertical_error, physics.max_horizontal_acceleration,
+                physics.max_angular_momentum_drift, physics.max_stance_force_error);
+    EXPECT_TRUE(physics.ok);
+    EXPECT_LT(physics.max_angular_momentum_drift, 1e-6);
+    if (com_step) {
+      EXPECT_LT(physics.max_vertical_error, 1e-6);
+      EXPECT_LT(physics.max_horizontal_acceleration, 1e-6);
+    }
+  }
+  options = ReducedSolveOptions();
+  const FullBodyResult newton_euler = SolveFullBody(model, task, reference, options);
+  ASSERT_TRUE(newton_euler.ok()) << ToString(newton_euler.solver.status);
+  EXPECT_GT(CheckPlanPhysics(model, newton_euler.plan).max_angular_momentum_drift,
+            PlanPhysicsBounds{}.angular_momentum_drift);
 }
 
 }  // namespace

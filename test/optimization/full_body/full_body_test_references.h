@@ -93,6 +93,9 @@ inline JumpTask HopTask(int pre_landing_knots) {
   task.phases = {stance, flight};
   task.friction = 0.6;
   task.full_body.pre_landing_knots = pre_landing_knots;
+  // The Newton-Euler base rows, whose blocks these tests count (and the exact Hessian needs);
+  // the momentum balance's tests ask for it in their options.
+  task.full_body.momentum_transcription = false;
   task.full_body.weight_configuration = 1.0;
   task.full_body.weight_torque = 1e-3;
   task.full_body.weight_terminal = 10.0;

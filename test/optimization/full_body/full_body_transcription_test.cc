@@ -256,28 +256,36 @@ TEST(FullBodyTranscriptionTest, ExactHessiansOfEveryBlockMatchFiniteDifferences)
 }
 
 // The momentum-balance base rows with the world-frame step: first derivatives of every block
-// (fb_momentum included, fb_dynamics down to its joint rows); no Hessian for them, so asking for
-// one is refused.
+// (fb_momentum included, fb_dynamics down to its joint rows), with the base position stepped by
+// the body velocity (fb_integration's 18 rows) or by the COM's trapezoid (com_step: fb_momentum
+// 3 rows more, fb_integration 3 fewer); no Hessian for them, so asking for one is refused.
 TEST(FullBodyTranscriptionTest, MomentumBalanceRowsHaveExactFirstDerivatives) {
   const multibody::Model model = A1Model();
   FullBodyOptions options = ReducedOptions();
   options.world_frame_step = true;
   options.base_dynamics = FullBodyBaseDynamics::kMomentumBalance;
-  FullBodyTranscription t(model, HopTask(2), HopReference(model, 0.08, 0.08), options);
-  const auto size_of = [&t](const std::string& name) {
-    for (const auto& set : t.program().constraint_sets()) {
-      if (set->name() == name) return set->size();
+  for (const bool com_step : {false, true}) {
+    SCOPED_TRACE(com_step ? "com_step" : "body-velocity step");
+    options.com_step = com_step;
+    FullBodyTranscription t(model, HopTask(2), HopReference(model, 0.08, 0.08), options);
+    const auto size_of = [&t](const std::string& name) {
+      for (const auto& set : t.program().constraint_sets()) {
+        if (set->name() == name) return set->size();
+      }
+      return -1;
+    };
+    EXPECT_EQ(size_of("fb_momentum"), (com_step ? 9 : 6) * t.num_intervals());
+    EXPECT_EQ(size_of("fb_integration"), (com_step ? 15 : 18) * t.num_intervals());
+    EXPECT_EQ(size_of("fb_dynamics"), 12 * t.num_intervals());
+    const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
+    const DerivativeCheckReport report = DerivativeChecker(1e-6).Check(t.program(), x);
+    bool momentum_checked = false;
+    for (const DerivativeCheckEntry& e : report.entries) {
+      momentum_checked |= e.block == "fb_momentum";
     }
-    return -1;
-  };
-  EXPECT_EQ(size_of("fb_momentum"), 6 * t.num_intervals());
-  EXPECT_EQ(size_of("fb_dynamics"), 12 * t.num_intervals());
-  const Eigen::VectorXd x = PerturbedGuess(t, 0.05);
-  const DerivativeCheckReport report = DerivativeChecker(1e-6).Check(t.program(), x);
-  bool momentum_checked = false;
-  for (const DerivativeCheckEntry& e : report.entries) momentum_checked |= e.block == "fb_momentum";
-  EXPECT_TRUE(momentum_checked);
-  EXPECT_TRUE(report.Passed(1e-5)) << report.ToString();
+    EXPECT_TRUE(momentum_checked);
+    EXPECT_TRUE(report.Passed(1e-5)) << report.ToString();
+  }
   options.exact_hessian = true;
   EXPECT_THROW(FullBodyTranscription(model, HopTask(2), HopReference(model, 0.08, 0.08), options),
                std::invalid_argument);

@@ -47,7 +47,7 @@ const char* const kValid =
     "  min_normal_force: 4\n"                                                                // 27
     "  joint_friction: true\n"                                                               // 28
     "  dt: 0.005\n"                                                                          // 29
-    "  momentum_transcription: true\n";                                                      // 30
+    "  momentum_transcription: false\n";                                                     // 30
 
 // kValid with line `line` (1-based) replaced by `text` ("" deletes nothing: it blanks the line).
 std::string WithLine(int line, const std::string& text) {
@@ -124,7 +124,7 @@ TEST(JumpTaskLoaderTest, RoundTripsEveryField) {
   EXPECT_EQ(t.full_body.min_normal_force, 4.0);
   EXPECT_TRUE(t.full_body.joint_friction);
   EXPECT_EQ(t.full_body.dt, 0.005);
-  EXPECT_TRUE(t.full_body.momentum_transcription);
+  EXPECT_FALSE(t.full_body.momentum_transcription);  // the default is true
 }
 
 TEST(JumpTaskLoaderTest, OptionalKeysTakeTheStructDefaults) {
@@ -149,7 +149,7 @@ TEST(JumpTaskLoaderTest, OptionalKeysTakeTheStructDefaults) {
   EXPECT_EQ(t.taylor_exponential, d.taylor_exponential);
   EXPECT_EQ(t.full_body.weight_terminal, d.full_body.weight_terminal);
   EXPECT_EQ(t.full_body.dt, 0.01);
-  EXPECT_FALSE(t.full_body.momentum_transcription);
+  EXPECT_TRUE(t.full_body.momentum_transcription);
   EXPECT_TRUE(t.platforms.empty());
   EXPECT_TRUE(t.foot_workspaces.empty());
 }
