@@ -67,7 +67,7 @@ struct FullBodySettings {
   /// (FullBodyOptions::world_frame_step and kMomentumBalance): plans whose flights keep their
   /// momentum and whose stance momentum follows the planned forces (opt::CheckPlanPhysics).
   /// false: the base rows as the RNEA's at knot k, whose flights drift by 6-36 % of their angular
-  /// momentum at 10 ms knots, though three jumps land more often with it (benchmarks/RESULTS.md,
+  /// momentum at 10 ms knots, though four jumps land more often with it (benchmarks/RESULTS.md,
   /// "Robustness", plan physics).
   bool momentum_transcription = true;
   /// Plan within this fraction of each joint's effort and speed limit (the URDF's), so that the

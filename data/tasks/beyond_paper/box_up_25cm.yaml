@@ -15,7 +15,9 @@ schedule:
   - {name: rear_legs, feet: [RR, RL], knots: 15, duration: [0.15, 0.4], initial: 0.3}
   - {name: flight, feet: [], knots: 20, duration: [0.15, 0.7], initial: 0.4}
 total_time: [0.6, 1.9]
-friction: 0.6
+# Planned inside a cone of mu = 0.45 (the ground's nominal 0.6): 89 % under `caper robust`
+# against 48 % at 0.6 and 27 % at 0.4 (benchmarks/RESULTS.md, "Robustness").
+friction: 0.45
 normal_force: [5.0, 250.0]
 clearance: {body: 0.1, foot: 0.0}
 # Foot workspaces of eq. (2c), as in the shipped tasks: the foot under each hip at COM height
