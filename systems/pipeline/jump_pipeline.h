@@ -56,9 +56,13 @@ struct JumpPipelineOptions {
   /// vertical support (horizontal_with_vertical) inside a cone of μ = 0.4, the least friction the
   /// robot is meant to land on, not the plan's: the impact's large normal forces stop the
   /// sideways momentum, and the settled stance is not asked for more than the feet can hold
-  /// (benchmarks/RESULTS.md, "Robustness").
+  /// (benchmarks/RESULTS.md, "Robustness"). Its normal forces go up to 600 N a foot, not the
+  /// plan's 250: the first feet down take a flip's impact alone, and the joints' torque limits,
+  /// not the QP, are what should bound them (the barrel roll and the side flip land 9 points more
+  /// often so).
   LandingQpParameters landing = [] {
     LandingQpParameters p;
+    p.max_normal_force = 600.0;
     p.kp_position.head<2>().setConstant(10.0);
     p.kd_position.head<2>().setConstant(10.0);
     p.hold_touchdown_position = true;
