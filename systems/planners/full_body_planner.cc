@@ -106,6 +106,8 @@ void KeepFlightMomentum(const multibody::Model& model, const std::vector<std::st
   const double dt = plan->dt;
   Eigen::VectorXd q(model.nq), v(model.nv);
   for (int k = first; k < n; ++k) {
+    // A knot with a foot on the ground is not in flight: the feet, not the momentum, place it.
+    if (!unedited.contact_forces.col(k).isZero(0.0)) continue;
     const multibody::Vector6<double> momentum =
         multibody::CentroidalMomentum(model, data, unedited.q.col(k), unedited.v.col(k));
     const Eigen::Vector3d com = data.com;

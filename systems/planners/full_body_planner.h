@@ -44,16 +44,16 @@ opt::FullBodyResult PlanFullBody(const multibody::Model& model, const opt::JumpT
 void ApplyLandingExtension(const multibody::Model& model, const FullBodyPlannerOptions& options,
                            opt::JointPlan* plan);
 
-/// After the joints of knots first..N of a plan in flight were edited (`unedited` the plan before):
-/// each knot's joint rates
-/// become the edit's differences (q̇_k = (q_k − q_{k−1})/dt, the transcription's step), and the
-/// base takes what keeps the plan's COM and centroidal momentum at the knot: its velocity solves
-/// A_g(q_k) v_k = h_k (the unedited knot's), its orientation steps from the previous knot's by that
-/// velocity (R_k = R_{k−1} Exp(ω_k dt)), its position puts the COM back; the foot velocity
-/// references follow the joint rates. Moving the legs in flight moves the trunk the other way:
-/// without this the edited plan's COM left gravity's parabola (opt::CheckPlanPhysics).
-/// `foot_frames`: the model's foot frames in the plan's foot order. Throws std::invalid_argument if
-/// `first` is not inside the plan (1..N) or the plan's joints are not the model's.
+/// After the joints of knots first..N of a plan in flight were edited (`unedited` the plan
+/// before): each knot's joint rates become the edit's differences (q̇_k = (q_k − q_{k−1})/dt, the
+/// transcription's step), and the base takes what keeps the plan's COM and centroidal momentum at
+/// the knot: its velocity solves A_g(q_k) v_k = h_k (the unedited knot's), its orientation steps
+/// from the previous knot's by that velocity (R_k = R_{k−1} Exp(ω_k dt)), its position puts the
+/// COM back; the foot velocity references follow the joint rates. A knot with a contact force (in
+/// stance) keeps its base. Moving the legs in flight moves the trunk the other way: without this
+/// the edited plan's COM left gravity's parabola (opt::CheckPlanPhysics). `foot_frames`: the
+/// model's foot frames in the plan's foot order. Throws std::invalid_argument if `first` is not
+/// inside the plan (1..N) or the plan's joints are not the model's.
 void KeepFlightMomentum(const multibody::Model& model, const std::vector<std::string>& foot_frames,
                         const opt::JointPlan& unedited, int first, opt::JointPlan* plan);
 

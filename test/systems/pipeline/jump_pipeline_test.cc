@@ -164,6 +164,13 @@ TEST(ApplyLandingExtensionTest, TheTrunkAnswersTheLegsSoTheFlightStaysBallistic)
   EXPECT_LT(shift.head<2>().dot(v0.head<2>()), -1e-3 * v0.head<2>().norm());
   EXPECT_GT((plan.v.col(15).tail(12)).norm(), 0.1);  // the ramp moves the joints
   EXPECT_THROW(KeepFlightMomentum(model, kA1FootFrames, before, 0, &plan), std::invalid_argument);
+  // A knot in stance (a contact force on it) keeps its base: the feet place it.
+  opt::JointPlan stance = before;
+  stance.contact_forces(2, 12) = 50.0;
+  opt::JointPlan edited = stance;
+  ApplyLandingExtension(model, options, &edited);
+  EXPECT_EQ(edited.q.col(12).head<7>(), stance.q.col(12).head<7>());
+  EXPECT_NE(edited.q.col(13).head<3>(), stance.q.col(13).head<3>());
 }
 
 // The whole Fig. 2 loop on a plan that only holds the standing posture: the detector hands over
