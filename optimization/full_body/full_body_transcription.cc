@@ -764,13 +764,18 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
       residual -= jacobian.topRows<3>().transpose() *
                   plan.contact_forces.col(k).segment<3>(3 * static_cast<int>(f));
     }
+    // The knots' centroidal momenta and COMs (the momentum balance's and the COM step's).
+    multibody::Vector6<double> momentum = multibody::Vector6<double>::Zero();
+    multibody::Vector6<double> momentum_next = momentum;
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();
+    Eigen::Vector3d com_next = com;
     if (options_.base_dynamics == FullBodyBaseDynamics::kMomentumBalance) {
       // The base rows are the momentum balance: (h_{k+1} − h_k)/dt − m g − Σ_s wrench_s.
-      const Eigen::VectorXd q_next = plan.q.col(k + 1);
-      const multibody::Vector6<double> momentum = multibody::CentroidalMomentum(model_, work, q, v);
-      const Eigen::Vector3d com = work.com;
-      multibody::Vector6<double> balance =
-          (multibody::CentroidalMomentum(model_, work, q_next, v_next) - momentum) / h;
+      momentum = multibody::CentroidalMomentum(model_, work, q, v);
+      com = work.com;
+      momentum_next = multibody::CentroidalMomentum(model_, work, plan.q.col(k + 1), v_next);
+      com_next = work.com;
+      multibody::Vector6<double> balance = (momentum_next - momentum) / h;
       balance.head<3>() -= model_.TotalMass() * model_.gravity;
       multibody::ForwardKinematics(model_, work, q);
       multibody::UpdateFramePlacements(model_, work);
@@ -791,12 +796,9 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
     if (com_step) {
       // The base moves with the COM: c_{k+1} − c_k − h (l_k + l_{k+1}) / 2m, and the rest of the
       // step (orientation, joints) as above; Difference's first three rows are the base frame's.
-      const multibody::Vector6<double> start = multibody::CentroidalMomentum(model_, work, q, v);
-      const Eigen::Vector3d com = work.com;
-      const multibody::Vector6<double> end =
-          multibody::CentroidalMomentum(model_, work, plan.q.col(k + 1), v_next);
       step.head<3>() =
-          work.com - com - (0.5 * h / model_.TotalMass()) * (start.head<3>() + end.head<3>());
+          com_next - com -
+          (0.5 * h / model_.TotalMass()) * (momentum.head<3>() + momentum_next.head<3>());
     }
     worst = std::max(worst, step.lpNorm<Eigen::Infinity>());
   }
