@@ -211,6 +211,7 @@ nlohmann::ordered_json PlanPhysicsJson(const opt::PlanPhysics& physics) {
   j["max_horizontal_acceleration_m_s2"] = physics.max_horizontal_acceleration;
   j["max_angular_momentum_drift"] = physics.max_angular_momentum_drift;
   j["max_stance_force_error"] = physics.max_stance_force_error;
+  j["max_stance_angular_error"] = physics.max_stance_angular_error;
   j["flights"] = nlohmann::ordered_json::array();
   for (const opt::FlightPhysics& f : physics.flights) {
     j["flights"].push_back(
@@ -391,8 +392,13 @@ nlohmann::ordered_json WriteSummary(const std::string& dir, const opt::JumpTask&
   j["srb"] = SrbSummary(plans.srb);
   if (plans.full_body_ran()) {
     j["full_body"] = FullBodySummary(plans.joint_plan);
+    // The plant's contact points: each foot sphere's lowest point.
+    opt::PlanContactPoints contacts;
+    for (const std::string& foot : plans.joint_plan.feet)
+      contacts.foot_frames.push_back(foot + "_foot");
+    contacts.depth = a1.foot_radius;
     j["full_body"]["physics"] =
-        PlanPhysicsJson(opt::CheckPlanPhysics(a1::A1Model(), plans.joint_plan));
+        PlanPhysicsJson(opt::CheckPlanPhysics(a1::A1Model(), plans.joint_plan, contacts));
   }
   if (!plans.ok()) j["planning_failure"] = plans.failure;
   if (!simulation.is_null()) j["simulation"] = simulation;

@@ -175,7 +175,8 @@ Vector3<typename Derived::Scalar> Log(const Eigen::MatrixBase<Derived>& R_in) {
     return factor * v;
   }
   const T s = sqrt(s_sq);
-  return (atan2(s, c) / s) * v;
+  const T theta = atan2(s, c);  // as T: Eigen's AutoDiff atan2 returns dynamic-size derivatives
+  return (theta / s) * v;
 }
 
 /// RotationError(R_ref, R) = Vee(Log(R_ref^T R)): the rotation vector taking R_ref to R, in the

@@ -13,10 +13,11 @@
 // Exp(δ + dδ) = Exp(δ) Exp(J_r(δ) dδ), so C = blockdiag(Rᵀ, J_r(δ), I).
 //
 // Contact part, y = J_s(q)ᵀ F, in world spatial-force form y_c = J_cᵀ f with J_c the world
-// motion subspace of dof c and f = [F; p_f × F] (world origin). Moving dof j moves the foot by
-// the point velocity dp_j = J_j,lin + J_j,ang × p_f, and the columns of j's subtree by J_j ×m J_c:
+// motion subspace of dof c and f = [F; p × F] (world origin), p the contact point (the foot
+// centre p_f lowered by contact_depth). Moving dof j moves p with the centre, by
+// dp_j = J_j,lin + J_j,ang × p_f, and the columns of j's subtree by J_j ×m J_c:
 //   ∂y_c/∂ξ_j = J_c,ang · (dp_j × F) + [j ancestor of, or in, c's joint] (J_j ×m J_c) · f,
-//   ∂y_c/∂F = dp_cᵀ,
+//   ∂y_c/∂F = (J_c,lin + J_c,ang × p)ᵀ (the velocity of the body's material point at p),
 // non-zero only on the foot's support chain (base and its leg).
 //
 // A template on the scalar: double for the Jacobian, and a forward AutoDiff scalar for the exact
@@ -128,8 +129,9 @@ class AnalyticDynamicsJacobianTpl {
     const multibody::Frame& frame = model.frames[foot_frame];
     const Vector3 foot =
         ws_.oMi[frame.body].ActPoint(frame.placement.translation().template cast<T>());
+    const Vector3 point = data_->ContactPoint<T>(foot);
     Vector6<T> f;
-    f << force, foot.cross(force);
+    f << force, point.cross(force);
 
     // The dof columns of the foot's support chain, root first, with their joint's depth.
     std::array<int, kFbVelocitySize> cols{};
@@ -143,7 +145,7 @@ class AnalyticDynamicsJacobianTpl {
         depth[count++] = s;
       }
     }
-    std::array<Vector3, kFbVelocitySize> dp;  // foot point velocity per dof
+    std::array<Vector3, kFbVelocitySize> dp;  // the foot centre's velocity per dof
     for (int i = 0; i < count; ++i) {
       const auto jc = ws_.J.col(cols[i]);
       dp[i] = jc.template head<3>() + Vector3(jc.template tail<3>()).cross(foot);
@@ -157,8 +159,9 @@ class AnalyticDynamicsJacobianTpl {
       const int ck = cols[k];
       const Vector6<T> jk = ws_.J.col(ck);
       y[ck] = jk.dot(f);
-      jacobian.template block<1, 3>(ck, kFbKnotSize) = dp[k].transpose();
       const Vector3 jk_angular = jk.template tail<3>();
+      jacobian.template block<1, 3>(ck, kFbKnotSize) =
+          (jk.template head<3>() + jk_angular.cross(point)).transpose();
       for (int j = 0; j < count; ++j) {
         T d = jk_angular.dot(dp[j].cross(force));
         if (depth[j] <= depth[k]) {

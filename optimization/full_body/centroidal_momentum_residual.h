@@ -19,8 +19,8 @@
 // With l linear in time in flight (the balance above), the trapezoid puts the knots' COM on the
 // exact parabola of gravity (an option, off by default: FullBodyOptions::com_step).
 // KnotMomentum: h and c at one knot (CentroidalMomentumConstraint differences them). ContactWrench:
-// inputs [x_k; F_s] (21), output the wrench [F; (p_s − c) × F], with p_s the foot frame's origin
-// (where the RNEA rows apply F_s too).
+// inputs [x_k; F_s] (21), output the wrench [F; (p_s − c) × F], with p_s the contact point
+// (FullBodyKnotData::ContactPoint, where the RNEA rows apply F_s too).
 
 #include <memory>
 #include <vector>
@@ -71,7 +71,8 @@ struct ContactWrench {
     const multibody::VectorX<T> q = data->Configuration<T>(knots[j], x);
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     const Eigen::Matrix<T, 3, 1> com = multibody::CenterOfMass(model, work, q);  // runs the FK
-    const Eigen::Matrix<T, 3, 1> foot = multibody::FramePosition(model, work, foot_frames[j]);
+    const Eigen::Matrix<T, 3, 1> foot =
+        data->ContactPoint<T>(multibody::FramePosition(model, work, foot_frames[j]));
     const Eigen::Matrix<T, 3, 1> force = x.template segment<3>(kFbKnotSize);
     y.template head<3>() = force;
     y.template tail<3>() = (foot - com).cross(force);
@@ -79,7 +80,8 @@ struct ContactWrench {
 
   /// The same with its Jacobian in closed form: ∂/∂F = [I; [p_s − c]×], ∂/∂x_k of the moment
   /// −[F]× (J_s − J_c) mapped by KnotCoordinateDerivative (J_s the foot frame's linear
-  /// LOCAL_WORLD_ALIGNED rows, J_c the COM Jacobian), zero for the force rows.
+  /// LOCAL_WORLD_ALIGNED rows, which the contact point shares: it is the frame's origin shifted
+  /// by a constant world vector; J_c the COM Jacobian), zero for the force rows.
   void ValueAndJacobian(int j, const Eigen::Matrix<double, kInputSize, 1>& x,
                         Eigen::Matrix<double, kOutputSize, 1>& y,
                         Eigen::Matrix<double, kOutputSize, kInputSize>& jacobian) const {
@@ -88,7 +90,9 @@ struct ContactWrench {
     multibody::Data& work = FullBodyWorkspace<double>(model);
     const multibody::Matrix3X<double>& com_jacobian =
         multibody::CenterOfMassJacobian(model, work, q);  // runs the FK
-    const Eigen::Vector3d arm = multibody::FramePosition(model, work, foot_frames[j]) - work.com;
+    const Eigen::Vector3d arm =
+        data->ContactPoint<double>(multibody::FramePosition(model, work, foot_frames[j])) -
+        work.com;
     const Eigen::Vector3d force = x.segment<3>(kFbKnotSize);
     y.head<3>() = force;
     y.tail<3>() = arm.cross(force);

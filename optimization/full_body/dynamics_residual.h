@@ -13,7 +13,8 @@
 // step the base's linear part is differenced in the world frame),
 // and hold every stance foot at a fixed world point at position level (stance_foot_position.h),
 // which implies the second row at the knots without its drift. J_s is the linear part of the foot
-// frame's Jacobian in world axes (F_s is a force through the foot centre, world frame), so
+// frame's Jacobian in world axes, taken at the contact point p_f = foot centre − contact_depth·e_z
+// (F_s acts there, world frame; the point moves with the centre as the sphere rolls), so
 // J_sᵀF = [R_bᵀF; R_bᵀ((p_f − p_b) × F); (w_j × (p_f − p_j))·F per leg joint], evaluated from the
 // body placements the RNEA has just computed.
 // FullBodyDynamicsConstraint assembles the residual per knot from InverseDynamicsResidual
@@ -50,6 +51,20 @@ struct FullBodyKnotData {
   double joint_coulomb = 0.0;                         // f_c (N·m), 0 = off
   double coulomb_smoothing = 0.05;                    // ε (rad/s)
   bool world_frame_step = false;                      // the step of knot_step.h
+  /// How far below the foot frame's origin (world −z) a stance force acts: the foot sphere's
+  /// radius, where the sphere touches flat ground and where the plant applies its contact force.
+  /// At the sphere's centre instead, a roll's stance push has the wrong arm by r·F: 7-8.5 % of its
+  /// flight momentum (benchmarks/RESULTS.md, "Robustness", the contact point). 0: at the frame's
+  /// origin.
+  double contact_depth = 0.0;
+
+  /// The world point where a stance force on the foot at world position `foot` acts.
+  template <typename T>
+  Eigen::Matrix<T, 3, 1> ContactPoint(const Eigen::Matrix<T, 3, 1>& foot) const {
+    Eigen::Matrix<T, 3, 1> point = foot;
+    point.z() -= T(contact_depth);
+    return point;
+  }
 
   /// The step of interval k (from knot k to k + 1).
   double Dt(int k) const { return interval_dt.empty() ? dt : interval_dt[k]; }
@@ -125,7 +140,8 @@ struct ContactGeneralizedForce {
     multibody::ForwardKinematics(model, work, q);
     const Eigen::Matrix<T, 3, 1> force = x.template segment<3>(kFbKnotSize);
     const multibody::Frame& frame = model.frames[foot_frames[j]];
-    const Eigen::Matrix<T, 3, 1> foot = multibody::FramePosition(model, work, foot_frames[j]);
+    const Eigen::Matrix<T, 3, 1> foot =
+        data->ContactPoint<T>(multibody::FramePosition(model, work, foot_frames[j]));
     y.setZero();
     for (const int b : model.support[frame.body]) {
       const int iv = model.idx_v[b];

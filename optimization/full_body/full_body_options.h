@@ -92,6 +92,13 @@ struct FullBodyOptions {
   /// world frame (exact for a spinning body in free fall; measured together with
   /// kMomentumBalance, see there).
   bool world_frame_step = false;
+  /// The stance forces act one foot radius below the foot frame (FullBodyKnotData::contact_depth),
+  /// where the foot sphere touches the ground and the plant applies them; false: at the frame's
+  /// origin, the sphere's centre (benchmarks/RESULTS.md, "Robustness", the contact point).
+  bool contact_below_foot = true;
+  /// With contact_below_foot: a stance foot sphere rolls on the ground without slipping
+  /// (stance_foot_position.h) instead of its centre being held where it touched down.
+  bool rolling_feet = true;
   /// With kMomentumBalance: the base position moves with the COM's trapezoid step over the knots'
   /// linear momenta (centroidal_momentum_residual.h) instead of v_{k+1}'s body velocity, which
   /// puts a flight's COM on gravity's parabola exactly (PlanPhysics). Off: the body-velocity step
@@ -121,11 +128,16 @@ struct FullBodyOptions {
   double final_rotation_tolerance = 0.05;  // rad
 };
 
-/// The options with the task's full-body settings filled in: dt when options.dt is 0, and, when
-/// the task asks for the momentum transcription and options.task_transcription is on,
-/// world_frame_step and kMomentumBalance.
+/// The options with the task's full-body settings filled in: dt when options.dt is 0; when the
+/// task asks for the momentum transcription and options.task_transcription is on,
+/// world_frame_step and kMomentumBalance; without the task's rolling_contact, neither
+/// contact_below_foot nor rolling_feet.
 inline FullBodyOptions WithTaskSettings(FullBodyOptions options, const FullBodySettings& task) {
   if (options.dt == 0.0) options.dt = task.dt;
+  if (!task.rolling_contact) {
+    options.contact_below_foot = false;
+    options.rolling_feet = false;
+  }
   if (task.momentum_transcription && options.task_transcription) {
     options.world_frame_step = true;
     options.base_dynamics = FullBodyBaseDynamics::kMomentumBalance;

@@ -158,6 +158,7 @@ void FullBodyTranscription::BuildSchedule(const FullBodyReference& reference) {
     d.joint_coulomb = a1.joint_friction;
   }
   const a1::A1Parameters a1;
+  if (options_.contact_below_foot) d.contact_depth = a1.foot_radius;
   if (task_.full_body.final_joint_angles.empty()) {
     d.final_joints = a1.AllLegs(a1.standing_leg_pose);
   } else if (task_.full_body.final_joint_angles.size() == 12) {
@@ -451,9 +452,13 @@ void FullBodyTranscription::AddDynamics() {
 
 void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& reference) {
   const a1::A1Parameters a1;
-  // Stance feet at their contact points: the foot centre one radius above it (flat terrain).
+  // Stance feet at their contact points: the foot centre one radius above it (flat terrain),
+  // rolling from there (stance_foot_position.h) with the rotation of the guess's first knot.
   StanceFootPosition stance;
   stance.data = data_;
+  if (options_.contact_below_foot && options_.rolling_feet) stance.rolling_radius = a1.foot_radius;
+  const Eigen::VectorXd& q_guess = program_.variable_set("fb_q").initial();
+  multibody::Data guess_work(model_);
   std::vector<Eigen::Vector3d> targets;
   // A foot is held at both ends of every interval it pushes over (knots k with the foot in stance
   // over interval k or k − 1). Holding only the start knots let the last stance interval kick:
@@ -465,6 +470,15 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
       if (!InStance(k, foot) && !InStance(k - 1, foot)) continue;
       stance.knots.push_back(k);
       stance.foot_frames.push_back(foot_frames_[f]);
+      if (stance.rolling()) {
+        int first = k;
+        while (first > 0 && (InStance(first - 1, foot) || InStance(first - 2, foot))) --first;
+        multibody::ForwardKinematics(
+            model_, guess_work,
+            data_->Configuration<double>(first, q_guess.segment<18>(18 * first)));
+        stance.rest_rotations.push_back(
+            StanceFootPosition::FrameRotation(model_, guess_work, foot_frames_[f]));
+      }
       targets.push_back(reference.contact_points.col(static_cast<int>(f)) +
                         Eigen::Vector3d(0.0, 0.0, a1.foot_radius));
     }
@@ -761,7 +775,11 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
       if (!InStance(k, static_cast<int>(f))) continue;
       multibody::FrameJacobian(model_, work, foot_frames_[f],
                                multibody::ReferenceFrame::kLocalWorldAligned, jacobian);
-      residual -= jacobian.topRows<3>().transpose() *
+      // The contact point's: the frame's origin moved by o = −depth·e_z, J_lin − [o]× J_ang.
+      const Eigen::Vector3d offset(0.0, 0.0, -data_->contact_depth);
+      const Eigen::Matrix3Xd point_jacobian =
+          jacobian.topRows<3>() - math::Hat(offset) * jacobian.bottomRows<3>();
+      residual -= point_jacobian.transpose() *
                   plan.contact_forces.col(k).segment<3>(3 * static_cast<int>(f));
     }
     // The knots' centroidal momenta and COMs (the momentum balance's and the COM step's).
@@ -784,7 +802,9 @@ double FullBodyTranscription::MaxDynamicsResidual(const Eigen::VectorXd& x) cons
         const Eigen::Vector3d force =
             plan.contact_forces.col(k).segment<3>(3 * static_cast<int>(f));
         balance.head<3>() -= force;
-        balance.tail<3>() -= (work.oMf[foot_frames_[f]].translation() - com).cross(force);
+        balance.tail<3>() -=
+            (data_->ContactPoint<double>(work.oMf[foot_frames_[f]].translation()) - com)
+                .cross(force);
       }
       residual.head<6>() = balance;
     }

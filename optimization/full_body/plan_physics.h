@@ -7,6 +7,7 @@
 // forces and gravity push it. A transcription that lets these slip plans flights the plant then
 // cannot follow, however well it is tracked.
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,6 +42,11 @@ struct PlanPhysics {
   /// Stance: the worst interval's linear momentum balance error, |m Δv_com/dt − (Σf + m g)|,
   /// relative to the robot's weight m|g| (the plan's forces at the interval's first knot).
   double max_stance_force_error = 0.0;
+  /// Stance, angular: the centroidal angular momentum the knots gain beyond the planned forces'
+  /// moments about the COM, Σ_k (ΔL_k − dt Σ_s (p_s − c) × F_s), accumulated from each stance's
+  /// first interval (the error it carries into the flight, largest over the stance), relative to
+  /// max(the plan's largest |L|, kAngularMomentumFloor). p_s is the contact point, and q_k's.
+  double max_stance_angular_error = 0.0;
   /// Within the bounds below.
   bool ok = false;
 };
@@ -50,19 +56,30 @@ struct PlanPhysics {
 inline constexpr double kAngularMomentumFloor = 0.1;
 
 /// The bounds a plan must keep: 1 % of g vertically, 0.05 m/s² horizontally, 0.5 % of the
-/// angular momentum, and (stance) 5 % of the weight.
+/// angular momentum, and (stance) 5 % of the weight and 1 % of the angular momentum.
 struct PlanPhysicsBounds {
   double vertical_error = 0.01;
   double horizontal_acceleration = 0.05;
   double angular_momentum_drift = 0.005;
   double stance_force_error = 0.05;
+  double stance_angular_error = 0.01;
+};
+
+/// Where the plan's contact forces act: the model's foot frame of each of the plan's feet (its
+/// order), and how far below the frame's origin (world −z) the force acts, the foot sphere's
+/// radius for a sphere on flat ground (as the plant has it).
+struct PlanContactPoints {
+  std::vector<std::string> foot_frames;
+  double depth = 0.0;
 };
 
 /// The physics figures of `plan` (configurations, velocities and contact forces per knot) on
-/// `model` (floating base, the plan's joint order). A knot is in flight when all its contact
-/// forces are zero; a flight needs at least 4 knots for its parabola (shorter ones are skipped).
-/// Throws std::invalid_argument if the plan's sizes do not fit the model.
+/// `model` (floating base, the plan's joint order) with its forces at `contacts`. A knot is in
+/// flight when all its contact forces are zero; a flight needs at least 4 knots for its parabola
+/// (shorter ones are skipped). Throws std::invalid_argument if the plan's sizes do not fit the
+/// model or the contacts (one frame of the model per foot).
 PlanPhysics CheckPlanPhysics(const multibody::Model& model, const JointPlan& plan,
+                             const PlanContactPoints& contacts,
                              const PlanPhysicsBounds& bounds = {});
 
 }  // namespace caper::opt

@@ -4,19 +4,31 @@
 // (the centre of the foot sphere), bounded above and below by the same point (the contact point
 // plus the sphere radius along the terrain normal). Inputs: x_k (18). Output: 3 (m).
 //
+// Rolling (rolling_radius = r > 0, the sphere's radius): the sphere rolls on the ground
+// without slipping, as the plant's friction, which acts on the velocity of the sphere's lowest
+// material point, makes it. What is held is y = p + r e_z × φ, φ = Log(R_f R̄ᵀ) the foot frame's
+// world rotation since R̄ (its orientation in the initial guess at the stance's first knot). Then
+// ẏ = v + r e_z × J_l⁻¹(φ) ω, and the lowest point's velocity v + r e_z × ω is zero exactly for a
+// turn about a fixed axis (J_l⁻¹(φ) φ = φ), to second order in φ otherwise. A pinned centre
+// instead slides that point at r·ω: 0.2 m/s at a push's 10 rad/s, the calf turning 0.3-0.7 rad in
+// a stance, so the plant's feet roll 3-14 mm from where the plan holds them.
+//
 // Its Jacobian is analytic (FirstOrderKnotSet takes it instead of AutoDiff): with the model's
 // tangent at q = (p, R_ref Exp(δ), q_j) (base velocity and rate in the base frame), the foot's
 // world velocity is J_lin ν for the linear rows J_lin of its LOCAL_WORLD_ALIGNED frame Jacobian,
 // and x's coordinates move that tangent by blockdiag(Rᵀ, J_r(δ), I): ∂p/∂x = J_lin ·
 // blockdiag(Rᵀ, J_r(δ), I) (KnotCoordinateDerivative). Forward-mode AutoDiff through the
 // whole model's kinematics (18 directions) took 7.4 ms of a 19 ms Jacobian evaluation on the
-// barrel roll, the most of any block.
+// barrel roll, the most of any block. Rolling adds r [e_z]× J_l⁻¹(φ) J_ang to J_lin (J_ang the
+// frame's world angular rows; Exp(ω dt) R R̄ᵀ moves φ by J_l⁻¹(φ) ω dt, J_l⁻¹(φ) = J_r⁻¹(−φ)).
 
 #include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "framework/math/so3.h"
+#include "models/multibody/jacobian.h"
 #include "models/multibody/kinematics.h"
 #include "optimization/full_body/dynamics_residual.h"
 
@@ -31,6 +43,10 @@ struct StanceFootPosition {
   std::shared_ptr<const FullBodyKnotData> data;
   std::vector<int> knots;        // k of each row block
   std::vector<int> foot_frames;  // the foot of each row block
+  /// r: 0 holds the centre, > 0 rolls the sphere (the header comment).
+  double rolling_radius = 0.0;
+  /// R̄ of each row block (rolling only).
+  std::vector<Eigen::Matrix3d> rest_rotations;
 
   template <class T>
   void operator()(int j, const Eigen::Matrix<T, kInputSize, 1>& x,
@@ -40,6 +56,11 @@ struct StanceFootPosition {
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     multibody::ForwardKinematics(model, work, q);
     y = multibody::FramePosition(model, work, foot_frames[j]);
+    if (rolling()) {
+      const Eigen::Matrix<T, 3, 1> phi = math::Log(Eigen::Matrix<T, 3, 3>(
+          FrameRotation(model, work, foot_frames[j]) * rest_rotations[j].transpose().cast<T>()));
+      y += T(rolling_radius) * Eigen::Matrix<T, 3, 1>::UnitZ().cross(phi);
+    }
   }
 
   void ValueAndJacobian(int j, const Eigen::Matrix<double, kInputSize, 1>& x,
@@ -50,8 +71,32 @@ struct StanceFootPosition {
     multibody::Data& work = FullBodyWorkspace<double>(model);
     multibody::ForwardKinematics(model, work, q);
     y = multibody::FramePosition(model, work, foot_frames[j]);
-    KnotCoordinateDerivative(q.segment<4>(3), x.segment<3>(3),
-                             FrameLinearJacobian(model, work, foot_frames[j]), jacobian);
+    if (!rolling()) {
+      KnotCoordinateDerivative(q.segment<4>(3), x.segment<3>(3),
+                               FrameLinearJacobian(model, work, foot_frames[j]), jacobian);
+      return;
+    }
+    thread_local multibody::Matrix6X<double> frame_jacobian;
+    multibody::FrameJacobian(model, work, foot_frames[j],
+                             multibody::ReferenceFrame::kLocalWorldAligned, frame_jacobian);
+    const Eigen::Vector3d phi = math::Log(Eigen::Matrix3d(
+        FrameRotation(model, work, foot_frames[j]) * rest_rotations[j].transpose()));
+    const Eigen::Matrix3d roll =
+        rolling_radius * math::Hat(Eigen::Vector3d::UnitZ()) * math::RightJacobianInverse(-phi);
+    y += rolling_radius * Eigen::Vector3d::UnitZ().cross(phi);
+    const Eigen::Matrix<double, 3, kFbVelocitySize> d_tangent =
+        frame_jacobian.topRows<3>() + roll * frame_jacobian.bottomRows<3>();
+    KnotCoordinateDerivative(q.segment<4>(3), x.segment<3>(3), d_tangent, jacobian);
+  }
+
+  bool rolling() const { return rolling_radius > 0.0; }
+
+  /// The world rotation of frame `frame_id` from `work`'s body placements.
+  template <class T>
+  static Eigen::Matrix<T, 3, 3> FrameRotation(const multibody::Model& model,
+                                              const multibody::DataTpl<T>& work, int frame_id) {
+    const multibody::Frame& frame = model.frames[frame_id];
+    return work.oMi[frame.body].rotation() * frame.placement.rotation().template cast<T>();
   }
 };
 

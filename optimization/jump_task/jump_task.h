@@ -70,6 +70,11 @@ struct FullBodySettings {
   /// momentum at 10 ms knots, though four jumps land more often with it (benchmarks/RESULTS.md,
   /// "Robustness", plan physics).
   bool momentum_transcription = true;
+  /// The plant's foot contact (FullBodyOptions::contact_below_foot and rolling_feet): each stance
+  /// force at the foot sphere's lowest point, the sphere rolling without slipping. false: at the
+  /// sphere's centre, held where it touched down, which five jumps land more often on
+  /// (benchmarks/RESULTS.md, "Robustness", the contact point).
+  bool rolling_contact = true;
   /// Plan within this fraction of each joint's effort and speed limit (the URDF's), so that the
   /// feedback keeps the rest to correct with: a plan on its limits leaves the controllers none.
   double effort_fraction = 1.0;

@@ -221,10 +221,10 @@ FootWorkspace ReadWorkspace(const Reader& r, const YAML::Node& node, const std::
 
 void ReadFullBody(const Reader& r, const YAML::Node& node, const std::string& path,
                   FullBodySettings* fb) {
-  r.ExpectKeys(
-      node, path,
-      {"pre_landing_knots", "final_joint_angles", "weights", "min_normal_force", "joint_friction",
-       "dt", "phase_dt", "momentum_transcription", "effort_fraction", "speed_fraction"});
+  r.ExpectKeys(node, path,
+               {"pre_landing_knots", "final_joint_angles", "weights", "min_normal_force",
+                "joint_friction", "dt", "phase_dt", "momentum_transcription", "rolling_contact",
+                "effort_fraction", "speed_fraction"});
   using N = const YAML::Node&;
   using P = const std::string&;
   r.IfPresent(node, path, "pre_landing_knots",
@@ -245,6 +245,8 @@ void ReadFullBody(const Reader& r, const YAML::Node& node, const std::string& pa
   });
   r.IfPresent(node, path, "momentum_transcription",
               [&](N n, P p) { fb->momentum_transcription = r.Boolean(n, p); });
+  r.IfPresent(node, path, "rolling_contact",
+              [&](N n, P p) { fb->rolling_contact = r.Boolean(n, p); });
   r.IfPresent(node, path, "effort_fraction",
               [&](N n, P p) { fb->effort_fraction = r.Number(n, p); });
   r.IfPresent(node, path, "speed_fraction", [&](N n, P p) { fb->speed_fraction = r.Number(n, p); });

@@ -29,6 +29,7 @@ namespace caper::opt {
 //   full_body: {pre_landing_knots: 0, final_joint_angles: [...], min_normal_force: 5,
 //               joint_friction: true, weights: {configuration: 1, torque: 1e-3, terminal: 10},
 //               dt: 0.01, phase_dt: {rear_legs: 0.005}, momentum_transcription: true,
+//               rolling_contact: true,   # false: forces at the foot centres, held in place
 //               effort_fraction: 1, speed_fraction: 1}  # plan within these fractions of limits
 //
 // Rotation vectors are in rad under `rotation_vector`, or in degrees under `rotation_vector_deg`

@@ -115,6 +115,7 @@ std::string JumpTaskToYaml(const JumpTask& t) {
   for (const auto& [phase, dt] : fb.phase_dt) out << YAML::Key << phase << YAML::Value << Exact(dt);
   out << YAML::EndMap;
   out << YAML::Key << "momentum_transcription" << YAML::Value << fb.momentum_transcription;
+  out << YAML::Key << "rolling_contact" << YAML::Value << fb.rolling_contact;
   out << YAML::Key << "effort_fraction" << YAML::Value << Exact(fb.effort_fraction);
   out << YAML::Key << "speed_fraction" << YAML::Value << Exact(fb.speed_fraction);
   out << YAML::EndMap;

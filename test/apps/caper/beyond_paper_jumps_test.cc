@@ -37,7 +37,8 @@ TEST(BeyondPaperJumpsTest, ShortForwardJumpLands) { ExpectLands("forward_jump_30
 
 TEST(BeyondPaperJumpsTest, DiagonalJumpWithYawLands) { ExpectLands("diagonal_right_yaw_m30"); }
 
-// The side flip (a full turn about the body x axis) on the momentum transcription at 10 ms knots:
+// The side flip (a full turn about the body x axis) on the momentum transcription at 10 ms knots
+// with the plant's rolling contact:
 // CheckPlanPhysics on the plan `caper optimize` writes (summary.json's full_body.physics), each
 // figure within the bound the plan must keep (PlanPhysicsBounds).
 TEST(BeyondPaperJumpsTest, SideFlipPlanObeysPhysics) {
@@ -58,6 +59,7 @@ TEST(BeyondPaperJumpsTest, SideFlipPlanObeysPhysics) {
   EXPECT_LE(physics["max_horizontal_acceleration_m_s2"].get<double>(), 0.05);
   EXPECT_LE(physics["max_angular_momentum_drift"].get<double>(), 0.005);
   EXPECT_LE(physics["max_stance_force_error"].get<double>(), 0.05);
+  EXPECT_LE(physics["max_stance_angular_error"].get<double>(), 0.01);
   EXPECT_TRUE(physics["ok"].get<bool>());
 }
 

@@ -50,6 +50,7 @@ TEST(AnalyticDynamicsHessianTest, RowsMatchDifferencesOfTheAnalyticJacobian) {
   data->dt = 0.01;
   data->joint_damping = 0.01;
   data->joint_coulomb = 0.2;
+  data->contact_depth = 0.02;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   data->reference_rotation.push_back(math::Exp(Eigen::Vector3d(1.2, -0.7, 2.1)));

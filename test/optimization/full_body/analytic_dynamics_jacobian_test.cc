@@ -24,6 +24,7 @@ struct Fixture {
     d->dt = 0.01;
     d->joint_damping = damping;
     d->joint_coulomb = coulomb;
+    d->contact_depth = 0.02;  // the contact point below the foot centre, as in the transcription
     std::mt19937 rng(11);
     std::normal_distribution<double> n(0.0, 1.0);
     for (int k = 0; k < kKnots; ++k) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -15,6 +16,8 @@
 #include "models/multibody/kinematics.h"
 #include "models/multibody/urdf_parser.h"
 #include "optimization/full_body/full_body_reference.h"
+#include "optimization/full_body/joint_plan.h"
+#include "optimization/full_body/plan_physics.h"
 #include "optimization/jump_task/jump_task.h"
 
 namespace caper::opt::testing {
@@ -23,6 +26,15 @@ inline multibody::Model A1Model() {
   multibody::UrdfOptions options;
   options.floating_base = true;
   return multibody::ModelFromUrdfFile(a1::A1UrdfPath(), options);
+}
+
+/// The A1's contact points for a plan's feet, as the plant has them: each foot sphere's lowest
+/// point.
+inline PlanContactPoints A1PlanContacts(const JointPlan& plan) {
+  PlanContactPoints contacts;
+  for (const std::string& foot : plan.feet) contacts.foot_frames.push_back(foot + "_foot");
+  contacts.depth = a1::A1Parameters{}.foot_radius;
+  return contacts;
 }
 
 /// The crouch with the feet on z = 0 and the base above the origin: its COM and contact points.

@@ -100,6 +100,12 @@ TEST(FullBodyTranscriptionTest, TheTaskSetsTheKnotStepAndTheTranscription) {
   FullBodyTranscription from_own(model, task, HopReference(model, 0.134, 0.166), own);
   EXPECT_FALSE(has_set(from_own, "fb_momentum"));
   EXPECT_TRUE(has_set(from_own, "fb_dynamics"));
+  // The task's contact model: off, its options are off whatever the caller's.
+  EXPECT_TRUE(WithTaskSettings({}, task.full_body).rolling_feet);
+  task.full_body.rolling_contact = false;
+  const FullBodyOptions centres = WithTaskSettings({}, task.full_body);
+  EXPECT_FALSE(centres.contact_below_foot);
+  EXPECT_FALSE(centres.rolling_feet);
 }
 
 // full_body.phase_dt: the stance at 10 ms and the flight at 20 ms. Each interval reads its own

@@ -47,7 +47,8 @@ const char* const kValid =
     "  min_normal_force: 4\n"                                                                // 27
     "  joint_friction: true\n"                                                               // 28
     "  dt: 0.005\n"                                                                          // 29
-    "  momentum_transcription: false\n";                                                     // 30
+    "  momentum_transcription: false\n"                                                      // 30
+    "  rolling_contact: false\n";                                                            // 31
 
 // kValid with line `line` (1-based) replaced by `text` ("" deletes nothing: it blanks the line).
 std::string WithLine(int line, const std::string& text) {
@@ -125,6 +126,7 @@ TEST(JumpTaskLoaderTest, RoundTripsEveryField) {
   EXPECT_TRUE(t.full_body.joint_friction);
   EXPECT_EQ(t.full_body.dt, 0.005);
   EXPECT_FALSE(t.full_body.momentum_transcription);  // the default is true
+  EXPECT_FALSE(t.full_body.rolling_contact);         // the default is true
 }
 
 TEST(JumpTaskLoaderTest, OptionalKeysTakeTheStructDefaults) {
@@ -150,6 +152,7 @@ TEST(JumpTaskLoaderTest, OptionalKeysTakeTheStructDefaults) {
   EXPECT_EQ(t.full_body.weight_terminal, d.full_body.weight_terminal);
   EXPECT_EQ(t.full_body.dt, 0.01);
   EXPECT_TRUE(t.full_body.momentum_transcription);
+  EXPECT_TRUE(t.full_body.rolling_contact);
   EXPECT_TRUE(t.platforms.empty());
   EXPECT_TRUE(t.foot_workspaces.empty());
 }
@@ -218,6 +221,8 @@ TEST(JumpTaskLoaderTest, BadInputNamesFileLineAndKey) {
       {29, "  dt: 0.06", "t.yaml:29: full_body.dt: must be in [0.002, 0.05] s, got 0.06"},
       {30, "  momentum_transcription: 1",
        "t.yaml:30: full_body.momentum_transcription: expected true or false, got '1'"},
+      {31, "  rolling_contact: rolling",
+       "t.yaml:31: full_body.rolling_contact: expected true or false, got 'rolling'"},
       {1, "name: [hop]", "t.yaml:1: name: expected a string"},
       {1, "name: ../../etc/hop",
        "t.yaml:1: name: '../../etc/hop' must be a plain file name (letters, digits, _ - ., not "

@@ -62,6 +62,7 @@ void ExpectSameTask(const JumpTask& a, const JumpTask& b) {
   EXPECT_EQ(fa.dt, fb.dt);
   EXPECT_EQ(fa.phase_dt, fb.phase_dt);
   EXPECT_EQ(fa.momentum_transcription, fb.momentum_transcription);
+  EXPECT_EQ(fa.rolling_contact, fb.rolling_contact);
   EXPECT_EQ(fa.joint_friction, fb.joint_friction);
 }
 

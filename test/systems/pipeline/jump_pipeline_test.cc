@@ -134,14 +134,15 @@ TEST(ApplyLandingExtensionTest, TheTrunkAnswersTheLegsSoTheFlightStaysBallistic)
     plan.q.col(k).head<3>() = q0.head<3>() + v0 * t + 0.5 * t * t * model.gravity;
     plan.v.col(k).head<3>() = v0 + t * model.gravity;  // base frame = world (level trunk)
   }
-  ASSERT_TRUE(opt::CheckPlanPhysics(model, plan).ok);
+  const opt::PlanContactPoints contacts{kA1FootFrames, a1.foot_radius};
+  ASSERT_TRUE(opt::CheckPlanPhysics(model, plan, contacts).ok);
   const opt::JointPlan before = plan;
   FullBodyPlannerOptions options;
   options.landing_extension_time = 0.03;
   options.max_landing_extension = 0.06;
   ApplyLandingExtension(model, options, &plan);
 
-  const opt::PlanPhysics physics = opt::CheckPlanPhysics(model, plan);
+  const opt::PlanPhysics physics = opt::CheckPlanPhysics(model, plan, contacts);
   EXPECT_TRUE(physics.ok);
   EXPECT_LT(physics.max_vertical_error, 1e-9);
   EXPECT_LT(physics.max_horizontal_acceleration, 1e-6);
