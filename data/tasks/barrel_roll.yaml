@@ -38,8 +38,4 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
-  # The Newton-Euler base rows: this jump lands more often on their plans than on the momentum
-  # balance's, though their flights drift in angular momentum (`caper robust`, 100 trials:
-  # 68 % against 60 % (66 % at 5 ms knots); benchmarks/RESULTS.md, "Robustness", plan physics).
-  momentum_transcription: false
   pre_landing_knots: 15

@@ -28,10 +28,12 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
-  # The Newton-Euler base rows: this jump lands more often on their plans than on the momentum
-  # balance's, though their flights drift in angular momentum (`caper robust`, 100 trials:
-  # 78 % against 18 % (5 % at 5 ms knots); benchmarks/RESULTS.md, "Robustness", plan physics).
+  # The Newton-Euler base rows with the forces at the foot centres: this jump lands more often on
+  # their plans than on the momentum balance's with the plant's rolling contact, though their
+  # flights drift in angular momentum (`caper robust`, 100 trials: 82 % against 75 %, and 49 % on
+  # these rows with the rolling contact; benchmarks/RESULTS.md, "Robustness", the contact point).
   momentum_transcription: false
+  rolling_contact: false
   effort_fraction: 0.85
   speed_fraction: 0.9
   pre_landing_knots: 15

@@ -31,8 +31,11 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
-  # The Newton-Euler base rows: this jump lands more often on their plans than on the momentum
-  # balance's, though their flights drift in angular momentum (`caper robust`, 100 trials:
-  # 64 % against 59 %; benchmarks/RESULTS.md, "Robustness", plan physics).
+  # The Newton-Euler base rows with the forces at the foot centres: this jump lands more often on
+  # their plans than on any with the plant's rolling contact, though their flights drift in
+  # angular momentum (`caper robust`, 100 trials: 64 % against 11 % on these rows and 7 % on the
+  # momentum balance's, each rolling, a knee down on landing; benchmarks/RESULTS.md,
+  # "Robustness", the contact point).
   momentum_transcription: false
+  rolling_contact: false
   pre_landing_knots: 10

@@ -31,6 +31,10 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
+  # The forces at the foot centres, held in place: with the plant's rolling contact the feet
+  # pass nearer the box's edge and catch it early in a quarter of the worlds (`caper robust`, 100
+  # trials: 98 % against 74 %; benchmarks/RESULTS.md, "Robustness", the contact point).
+  rolling_contact: false
   effort_fraction: 0.85
   speed_fraction: 0.9
   pre_landing_knots: 10

@@ -31,6 +31,10 @@ full_body:
   # Planned at 85 % of the torque and 90 % of the speed limits: at the limits the plan left the
   # feedback no authority and a payload or weaker motors felled it (benchmarks/RESULTS.md,
   # "Robustness").
+  # The forces at the foot centres, held in place: with the plant's rolling contact the feet
+  # pass nearer the box's edge and catch it early in a quarter of the worlds (`caper robust`, 100
+  # trials: 91 % against 73 %; benchmarks/RESULTS.md, "Robustness", the contact point).
+  rolling_contact: false
   effort_fraction: 0.85
   speed_fraction: 0.9
   pre_landing_knots: 10

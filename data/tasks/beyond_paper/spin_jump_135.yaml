@@ -22,8 +22,10 @@ foot_workspaces:
   - {foot: RR, center: [-0.18, -0.13, -0.27], radius: 0.12}
   - {foot: RL, center: [-0.18, 0.13, -0.27], radius: 0.12}
 full_body:
-  # The Newton-Euler base rows: this jump lands more often on their plans than on the momentum
-  # balance's, though their flights drift in angular momentum (`caper robust`, 100 trials:
-  # 100 % against 19 % (63 % at 5 ms knots); benchmarks/RESULTS.md, "Robustness", plan physics).
+  # The Newton-Euler base rows with the forces at the foot centres: this jump lands more often on
+  # their plans than on the momentum balance's, though their flights drift in angular momentum
+  # (`caper robust`, 100 trials: 100 % against 19 %, 62 % with the plant's rolling contact, and
+  # 10 % on these rows with it; benchmarks/RESULTS.md, "Robustness", the contact point).
   momentum_transcription: false
+  rolling_contact: false
   pre_landing_knots: 10
