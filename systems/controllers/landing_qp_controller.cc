@@ -46,6 +46,7 @@ void Validate(const LandingQpParameters& p) {
   Require(p.force_weight > 0.0 && std::isfinite(p.force_weight), "force_weight must be > 0");
   Require(p.swing_kp >= 0.0 && p.swing_kd >= 0.0, "swing gains must be >= 0");
   Require(p.qp_max_iterations >= 1, "qp_max_iterations must be >= 1");
+  Require(std::isfinite(p.contact_depth) && p.contact_depth >= 0.0, "contact_depth must be >= 0");
   Require(std::isfinite(p.horizontal_friction_fraction) && p.horizontal_friction_fraction >= 0.0,
           "horizontal_friction_fraction must be >= 0");
 }
@@ -78,6 +79,7 @@ LandingQpParameters::LandingQpParameters()
   friction_coefficient = a1.friction_coefficient;
   min_normal_force = a1.min_normal_force;
   max_normal_force = a1.max_normal_force;
+  contact_depth = a1.foot_radius;
   setpoint.height = a1.standing_height;
 }
 
@@ -268,6 +270,7 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
   w.contacts.clear();
   for (int i = 0; i < num_feet_; ++i) {
     w.arms[i] = position + rotation * (legs.hip_position(i) + legs.foot_position(i)) - com;
+    w.arms[i].z() -= p.contact_depth;
     if (contact[i] > 0.5) w.contacts.push_back(i);
   }
   const int n = static_cast<int>(w.contacts.size());
@@ -304,12 +307,17 @@ void LandingQpController::Update(const Context& context, DiscreteValues* next) c
     if (leg >= 0 && contact[leg] > 0.5) continue;
     tau[j] = p.swing_kp * (q_des[j] - q_j[j]) - p.swing_kd * qd_j[j];
   }
+  // The contact point's offset from the foot frame, base frame, and its leg Jacobian's columns.
+  const Eigen::Matrix3d offset_hat = math::Hat(
+      Eigen::Vector3d(rotation.transpose() * Eigen::Vector3d(0.0, 0.0, -p.contact_depth)));
   for (const int i : w.contacts) {
     const Eigen::Vector3d force_base = rotation.transpose() * grf.segment<3>(3 * i);
     const Eigen::Matrix3Xd& jacobian = legs.jacobian(i);
+    const Eigen::Matrix3Xd& angular = legs.angular_jacobian(i);
     const std::vector<int>& joints = legs.leg_joints(i);
     for (int k = 0; k < static_cast<int>(joints.size()); ++k) {
-      tau[joints[k]] = -jacobian.col(k).dot(force_base);
+      const Eigen::Vector3d column = jacobian.col(k) - offset_hat * angular.col(k);
+      tau[joints[k]] = -column.dot(force_base);
       if (p.leg_gravity_compensation) {
         tau[joints[k]] += gravity_torques[layout.joint_velocity_offset + joints[k]];
       }

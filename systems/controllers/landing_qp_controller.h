@@ -29,12 +29,17 @@ struct LandingSetpoint {
 struct LandingQpParameters {
   LandingQpParameters();  // the A1 defaults
 
-  double mass;                                        ///< kg (SRB)
-  Eigen::Matrix3d inertia;                            ///< about the COM, body axes, kg·m² (SRB)
-  Eigen::Vector3d gravity{0.0, 0.0, -9.81};           ///< world, m/s²
-  double friction_coefficient = 0.6;                  ///< μ of the friction pyramid
-  double min_normal_force = 5.0;                      ///< N, for a foot in contact
-  double max_normal_force = 250.0;                    ///< N
+  double mass;                               ///< kg (SRB)
+  Eigen::Matrix3d inertia;                   ///< about the COM, body axes, kg·m² (SRB)
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< world, m/s²
+  double friction_coefficient = 0.6;         ///< μ of the friction pyramid
+  double min_normal_force = 5.0;             ///< N, for a foot in contact
+  double max_normal_force = 250.0;           ///< N
+  /// How far below each foot frame's origin (world −z) the ground's force acts: the foot
+  /// sphere's radius, where the plant applies it (the A1's 0.02 m). The wrench's arms and the
+  /// stance torques take that point: at the frame's origin, a braking force's moment is short by
+  /// r·|f_xy| a foot, nose-down in a forward landing.
+  double contact_depth = 0.0;
   Eigen::Vector3d kp_position{60.0, 60.0, 120};       ///< 1/s², world axes
   Eigen::Vector3d kd_position{14.0, 14.0, 20.0};      ///< 1/s
   Eigen::Vector3d kp_orientation{250.0, 250.0, 120};  ///< 1/s², body axes (roll, pitch, yaw)
@@ -69,15 +74,17 @@ struct LandingQpParameters {
 ///   min_f  ‖A f − b‖²_S + α ‖f‖²
 ///   s.t.   |f_x,i| ≤ μ f_z,i,  |f_y,i| ≤ μ f_z,i,  f_min ≤ f_z,i ≤ f_max       (i ∈ C)
 /// with A = [I … I; [p_f,i − p_c]× …] (6 × 3|C|), p_c the whole-body COM of the model, p_f,i the
-/// world position of foot i, and the desired wrench
+/// world position of foot i's contact point (contact_depth below its frame), and the desired
+/// wrench
 ///   b = [m (p̈_des − g); I_world ω̇_des],
 ///   p̈_des = K_p (p_des − p) − K_d ṗ                      (p: base origin, world;
 ///            horizontally scaled and capped by the normal support, see horizontal_with_vertical),
 ///   ω̇_des = R (K_R ⊙ e_R − K_ω ⊙ ω_b),  e_R = Log(Rᵀ R_des)   (body axes; safe at any attitude),
 ///   I_world = R I_b Rᵀ,  R_des = Rz(yaw),  p_des = (x, y, height).
 /// (g is the gravity vector, (0, 0, −9.81): −g points up.) The ground is taken flat (normal +z).
-/// Joint torques: a stance leg gets τ_leg = −J_legᵀ Rᵀ f_i + G_leg(q) (J_leg of LegKinematics:
-/// the foot relative to its hip in the base frame; G_leg the leg's rows of the model's
+/// Joint torques: a stance leg gets τ_leg = −J_legᵀ Rᵀ f_i + G_leg(q) (J_leg = J − [o]× J_ω of
+/// LegKinematics at the contact point, o = Rᵀ(−contact_depth e_z): the foot relative to its hip
+/// in the base frame; G_leg the leg's rows of the model's
 /// generalized gravity, from static equilibrium τ = G_j − J_jᵀ f of the joint rows: without it
 /// the legs' own weight, 60 % of the A1's, is pushed into the trunk and it settles high); a swing
 /// leg gets zero force and is PD-held at the
@@ -102,8 +109,8 @@ struct LandingQpParameters {
 /// allocate and one controller may run in several contexts at once.
 /// Throws: std::invalid_argument from LegKinematics for feet it cannot resolve, and if a
 /// parameter is out of range (mass ≤ 0, inertia not symmetric positive definite, μ ≤ 0,
-/// f_min < 0 or f_min > f_max, a negative gain, weight or horizontal_friction_fraction, α ≤ 0,
-/// qp_max_iterations < 1), naming
+/// f_min < 0 or f_min > f_max, a negative gain, weight, horizontal_friction_fraction or
+/// contact_depth, α ≤ 0, qp_max_iterations < 1), naming
 /// the parameter.
 class LandingQpController final : public LeafSystem {
  public:

@@ -57,6 +57,7 @@ LegKinematics::LegKinematics(const multibody::Model& model,
                                   "' has no joint between it and the base");
     }
     leg.jacobian.setZero(3, static_cast<int>(leg.joints.size()));
+    leg.angular_jacobian.setZero(3, static_cast<int>(leg.joints.size()));
     legs_.push_back(std::move(leg));
   }
   // Hips: the first leg joint's origin with the base at the identity (it does not move with the
@@ -77,6 +78,7 @@ void LegKinematics::Update(const Eigen::Ref<const Eigen::VectorXd>& q) {
     leg.position = data_.oMf[leg.frame].translation() - leg.hip;
     for (int k = 0; k < static_cast<int>(leg.velocities.size()); ++k) {
       leg.jacobian.col(k) = frame_jacobian_.block<3, 1>(0, leg.velocities[k]);
+      leg.angular_jacobian.col(k) = frame_jacobian_.block<3, 1>(3, leg.velocities[k]);
     }
   }
 }

@@ -56,6 +56,9 @@ class LegKinematics {
   const Eigen::Vector3d& foot_position(int foot) const { return legs_[foot].position; }
   /// After Update(): J of leg `foot` (3 × leg joints).
   const Eigen::Matrix3Xd& jacobian(int foot) const { return legs_[foot].jacobian; }
+  /// After Update(): the foot frame's angular velocity per leg joint rate, base frame (3 × leg
+  /// joints): a point on the foot's body at o from the frame's origin moves at (J − [o]× J_ω) q̇.
+  const Eigen::Matrix3Xd& angular_jacobian(int foot) const { return legs_[foot].angular_jacobian; }
   /// After Update(): v_f = J q̇_leg, with q̇_j the joint velocities (size num_joints()).
   Eigen::Vector3d FootVelocity(int foot, const Eigen::Ref<const Eigen::VectorXd>& qd_j) const;
 
@@ -69,6 +72,7 @@ class LegKinematics {
     Eigen::Vector3d hip = Eigen::Vector3d::Zero();
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     Eigen::Matrix3Xd jacobian;
+    Eigen::Matrix3Xd angular_jacobian;
   };
   multibody::Model model_;
   int base_nq_ = 0, base_nv_ = 0, num_joints_ = 0;

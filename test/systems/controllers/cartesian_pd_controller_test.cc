@@ -68,6 +68,10 @@ TEST(LegKinematics, FootPositionMatchesTheClosedFormInAnyBasePose) {
         l * std::sin(t) + l * std::sin(t + c);
     jacobian.col(2) << -l * std::cos(t + c), 0, l * std::sin(t + c);
     EXPECT_TRUE(legs.jacobian(leg).isApprox(jacobian, 1e-12)) << legs.jacobian(leg);
+    // The calf turns about e_x with the hip and about e_y with the thigh and the knee (hip at 0).
+    Eigen::Matrix3d angular;
+    angular << 1, 0, 0, 0, 1, 1, 0, 0, 0;
+    EXPECT_TRUE(legs.angular_jacobian(leg).isApprox(angular, 1e-12)) << legs.angular_jacobian(leg);
   }
 }
 

@@ -76,7 +76,8 @@ class LandingQpTest : public ::testing::Test {
     }
   }
 
-  // Σ f and Σ (p_f − p_c) × f of the commanded forces, at the state's configuration.
+  // Σ f and Σ (p_f − p_c) × f of the commanded forces, at the state's configuration, p_f the
+  // contact points (contact_depth below the foot frames, where the plant applies the forces).
   Eigen::Matrix<double, 6, 1> Wrench(const Eigen::VectorXd& state, const Outputs& run) {
     multibody::Data data(model_);
     const Eigen::VectorXd q = state.head(19);
@@ -85,7 +86,8 @@ class LandingQpTest : public ::testing::Test {
     Eigen::Matrix<double, 6, 1> w = Eigen::Matrix<double, 6, 1>::Zero();
     for (int i = 0; i < 4; ++i) {
       const Eigen::Vector3d f = run.grf.segment<3>(3 * i);
-      const Eigen::Vector3d foot = data.oMf[model_.FrameIndex(kA1FootFrames[i])].translation();
+      Eigen::Vector3d foot = data.oMf[model_.FrameIndex(kA1FootFrames[i])].translation();
+      foot.z() -= controller_->parameters().contact_depth;
       w.head<3>() += f;
       w.tail<3>() += (foot - com).cross(f);
     }
@@ -110,21 +112,24 @@ TEST_F(LandingQpTest, AtTheSetpointTheFeetCarryTheWeightWithNoMoment) {
   EXPECT_LT(w.head<2>().norm(), 1e-3);
   EXPECT_LT(w.tail<3>().norm(), 1e-3);
   EXPECT_EQ(run.failures, 0.0);
-  // Stance torques τ = −Jᵀ Rᵀ f + G (R = I here), with the closed-form planar leg Jacobian and
-  // the legs' gravity torques G from RNEA.
+  // Stance torques τ = −Jᵀ Rᵀ f + G (R = I here), with the closed-form planar leg Jacobian of
+  // the contact point, one foot radius below the foot's centre, and the legs' gravity torques G
+  // from RNEA.
   multibody::Data data(model_);
   const Eigen::VectorXd q = state.head(19);
   const Eigen::VectorXd gravity = multibody::ComputeGeneralizedGravity(model_, data, q).tail(12);
   EXPECT_GT(gravity.norm(), 0.5);  // the legs' weight matters
   const double l = 0.2, t = 0.9, c = -1.8;
+  const double r = controller_->parameters().contact_depth;
+  EXPECT_EQ(r, a1::A1Parameters{}.foot_radius);
   for (int leg = 0; leg < 4; ++leg) {
     Eigen::Matrix3d jacobian;
     const Eigen::Vector3d p(-l * std::sin(t) - l * std::sin(t + c), leg % 2 == 0 ? -0.0838 : 0.0838,
-                            -l * std::cos(t) - l * std::cos(t + c));
+                            -l * std::cos(t) - l * std::cos(t + c) - r);
     jacobian.col(0) = Eigen::Vector3d::UnitX().cross(p);
-    jacobian.col(1) << -l * std::cos(t) - l * std::cos(t + c), 0,
+    jacobian.col(1) << -l * std::cos(t) - l * std::cos(t + c) - r, 0,
         l * std::sin(t) + l * std::sin(t + c);
-    jacobian.col(2) << -l * std::cos(t + c), 0, l * std::sin(t + c);
+    jacobian.col(2) << -l * std::cos(t + c) - r, 0, l * std::sin(t + c);
     const Eigen::Vector3d expected =
         -jacobian.transpose() * run.grf.segment<3>(3 * leg) + gravity.segment<3>(3 * leg);
     EXPECT_TRUE(run.tau.segment<3>(3 * leg).isApprox(expected, 1e-10)) << "leg " << leg;
@@ -277,6 +282,11 @@ TEST(LandingQpController, RejectsBadParametersAndModels) {
   EXPECT_THAT([&] { LandingQpController(model, kA1FootFrames, bad); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   "LandingQpController: need 0 <= min_normal_force <= max_normal_force"));
+  bad = {};
+  bad.contact_depth = -0.02;
+  EXPECT_THAT([&] { LandingQpController(model, kA1FootFrames, bad); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  "LandingQpController: contact_depth must be >= 0"));
   bad = {};
   bad.inertia(0, 1) = 0.5;
   EXPECT_THAT([&] { LandingQpController(model, kA1FootFrames, bad); },
