@@ -44,3 +44,8 @@ full_body:
   # iterations.)
   dt: 0.005
   momentum_transcription: true
+  # The forces at the foot centres: with the plant's rolling contact the plan obeys every physics
+  # bound, but the closed loop leaves the box 0.17 m/s slow backwards and catches its edge at
+  # 1.8 s, mid-flip; at the centres it completes both flips (RESULTS.md, "The double backflip's
+  # landing").
+  rolling_contact: false

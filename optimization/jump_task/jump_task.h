@@ -72,7 +72,7 @@ struct FullBodySettings {
   bool momentum_transcription = true;
   /// The plant's foot contact (FullBodyOptions::contact_below_foot and rolling_feet): each stance
   /// force at the foot sphere's lowest point, the sphere rolling without slipping. false: at the
-  /// sphere's centre, held where it touched down, which five jumps land more often on
+  /// sphere's centre, held where it touched down, which six jumps land more often on
   /// (benchmarks/RESULTS.md, "Robustness", the contact point).
   bool rolling_contact = true;
   /// Plan within this fraction of each joint's effort and speed limit (the URDF's), so that the
