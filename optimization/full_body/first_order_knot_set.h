@@ -17,7 +17,7 @@ namespace caper::opt {
 /// entries knot k reads, in the functor's argument order): values and exact Jacobians by
 /// AutoDiff, no Hessian. For functors whose input is too large for the nested AutoDiff Hessian
 /// (the full-body blocks read 18 to 54 variables; with exact Hessians they use
-/// PartialHessianKnotSet instead). An affine functor (the friction pyramid, the voltage band) is
+/// PartialHessianKnotSet instead). An affine functor (the friction polygon, the voltage band) is
 /// declared so: its Hessian is exactly zero (HasHessian, with an empty pattern), which lets a
 /// program with it have an exact Hessian; the derivative checker verifies the claim.
 /// A functor that knows its Jacobian in closed form gives it as a const

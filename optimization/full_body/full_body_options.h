@@ -111,7 +111,7 @@ struct FullBodyOptions {
   /// own (an experiment, or exact_hessian, which needs kNewtonEuler).
   bool task_transcription = true;
   /// With kLegInverseKinematics: the stance forces from the reference's SRB forces (when it has
-  /// them; in the friction pyramid and the normal-force bounds) and τ = −J_legᵀ F for the stance
+  /// them; in the friction cone and the normal-force bounds) and τ = −J_legᵀ F for the stance
   /// legs, instead of the weight share and τ = 0. Fewer iterations over the paper's jumps in all
   /// than kFinalJoints or the IK joints alone (this off), though not on every jump, and the same
   /// optima (benchmarks/RESULTS.md, "Initial guess from the SRB reference by leg IK").

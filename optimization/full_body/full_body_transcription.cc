@@ -360,7 +360,7 @@ void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& r
                                    : multibody::Difference(model_, q[k - 1], q[k]) / h);
   }
   // Optionally (FullBodyOptions::initial_forces_from_reference): the forces from the reference
-  // (the SRB's at the interval's midpoint), inside the friction pyramid and the normal-force
+  // (the SRB's at the interval's midpoint), inside the friction cone and the normal-force
   // bounds, and torques balancing them through the stance legs, τ = −J_legᵀ F. Otherwise the
   // weight share and τ = 0 stay.
   if (!options_.initial_forces_from_reference) return;
@@ -380,9 +380,7 @@ void FullBodyTranscription::LegInverseKinematicsGuess(const FullBodyReference& r
       if (forces != nullptr) {
         force = forces->col(f);
         force.z() = std::clamp(force.z(), f_min, task_.max_normal_force);
-        const double limit = task_.friction * force.z();
-        force.x() = std::clamp(force.x(), -limit, limit);
-        force.y() = std::clamp(force.y(), -limit, limit);
+        force = FrictionPolygon{task_.friction}.Clamped(force);
         f_init.segment<3>(i) = force;
       }
       multibody::FrameJacobian(model_, work, foot_frames_[f],
@@ -521,16 +519,17 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
     program_.AddConstraintSet(std::move(final_set));
   }
 
-  // Friction pyramid per stance force.
+  // The friction cone (its inscribed octagon) per stance force.
   if (num_forces_ > 0) {
     Eigen::MatrixXi f_inputs(3, num_forces_);
     for (int j = 0; j < num_forces_; ++j) {
       for (int c = 0; c < 3; ++c) f_inputs(c, j) = force_offset_ + 3 * j + c;
     }
     auto friction = MakeFirstOrderKnotSet("fb_friction", sets_, f_inputs,
-                                          FrictionPyramid{task_.friction}, /*affine=*/true);
-    friction->SetBounds(Eigen::VectorXd::Constant(4 * num_forces_, -kInf),
-                        Eigen::VectorXd::Zero(4 * num_forces_));
+                                          FrictionPolygon{task_.friction}, /*affine=*/true);
+    friction->SetBounds(
+        Eigen::VectorXd::Constant(FrictionPolygon::kOutputSize * num_forces_, -kInf),
+        Eigen::VectorXd::Zero(FrictionPolygon::kOutputSize * num_forces_));
     program_.AddConstraintSet(std::move(friction));
   }
 

@@ -39,7 +39,7 @@ namespace caper::opt {
 /// ∈ [N − a, N] (which includes the final configuration, q_j,N = q_N^d); the final base near the
 /// SRB touchdown pose (COM and δ_N within FullBodyOptions' tolerances: the base part of the paper's
 /// q_N = q_N^d); joint position limits, |q̇_j| ≤ q̇_max, |τ| ≤ τ_max (model limits); the friction
-/// pyramid and F_min ≤ F_z ≤ F_max; optionally the voltage envelope; clearance of the links from
+/// cone (its inscribed octagon, contact_force_limits.h) and F_min ≤ F_z ≤ F_max; optionally the voltage envelope; clearance of the links from
 /// the terrain and self-collision (link_geometry.h).
 ///
 /// Cost (5): Σ_{k=1}^{N−1} ε_q(|c_k − p_ref,k|² + |δ_k|² + |q_j,k − q_N^d|²) + ε_τ Σ_k |τ_k|²

@@ -37,7 +37,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "beyond_paper/forward_jump_30cm", "beyond_paper/spin_jump_135",
                       "beyond_paper/diagonal_left_yaw45", "beyond_paper/diagonal_right_yaw_m30",
                       "beyond_paper/box_up_15cm", "beyond_paper/lateral_jump_20cm",
-                      "beyond_paper/box_up_25cm"),
+                      "beyond_paper/box_up_25cm", "beyond_paper/spin_jump_180"),
     [](const ::testing::TestParamInfo<std::string>& param) {
       return param.param.substr(param.param.find('/') + 1);
     });
