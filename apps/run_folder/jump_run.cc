@@ -25,6 +25,7 @@
 #include "models/a1/a1_model.h"
 #include "models/a1/a1_parameters.h"
 #include "optimization/jump_task/jump_task_loader.h"
+#include "optimization/jump_task/jump_task_validator.h"
 #include "optimization/jump_task/jump_task_writer.h"
 #include "optimization/plan_io/joint_plan_io.h"
 #include "optimization/plan_io/json_io.h"
@@ -293,9 +294,16 @@ JumpPlans LoadJumpPlans(const std::string& dir, opt::JumpTask* task) {
                                             "', task.yaml is '" + task->name + "'");
     }
     if (plans.srb.ok() && plans.joint_plan.ok() && plans.joint_plan.num_knots() > 1) {
-      double srb_duration = 0.0;
-      for (const double t : plans.srb.durations) srb_duration += t;
-      if (std::abs(plans.joint_plan.duration() - srb_duration) > plans.joint_plan.dt + 1e-9) {
+      // Each phase's knots round its SRB duration to the phase's step, so the plan may differ
+      // from the phases' sum by half a step a phase (the task's step, or the plan's where a
+      // caller's --dt set one for every phase).
+      const std::vector<double> steps = opt::FullBodyKnotSteps(*task);
+      double srb_duration = 0.0, tolerance = 1e-9;
+      for (std::size_t i = 0; i < plans.srb.durations.size(); ++i) {
+        srb_duration += plans.srb.durations[i];
+        tolerance += 0.5 * std::max(plans.joint_plan.dt, i < steps.size() ? steps[i] : 0.0);
+      }
+      if (std::abs(plans.joint_plan.duration() - srb_duration) > tolerance) {
         throw mismatch("joint_plan.json", "lasts " + std::to_string(plans.joint_plan.duration()) +
                                               " s, the SRB plan's phases " +
                                               std::to_string(srb_duration) + " s");

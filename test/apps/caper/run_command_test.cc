@@ -129,6 +129,21 @@ TEST(RunCommandTest, ForwardHopEndToEnd) {
               std::string::npos)
         << r.err;
   }
+  {
+    SCOPED_TRACE("an SRB plan whose phases last longer than the joint plan is of another run");
+    const fs::path longer = dir / "longer";
+    fs::copy(out, longer, fs::copy_options::recursive);
+    fs::remove(longer / ".caper.lock");
+    nlohmann::json srb = nlohmann::json::parse(std::ifstream(longer / "srb_plan.json"));
+    const double last = srb["durations"].back().get<double>();
+    srb["durations"].back() = last + 0.1;  // beyond the knots' rounding (half a step a phase)
+    std::ofstream(longer / "srb_plan.json") << srb.dump();
+    const CliResult r = RunCaper("simulate " + longer.string());
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find((longer / "joint_plan.json").string() + ": lasts "), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("(files of different runs"), std::string::npos) << r.err;
+  }
   fs::remove_all(dir);
 }
 
