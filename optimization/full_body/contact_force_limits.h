@@ -19,8 +19,8 @@ namespace caper::opt {
 /// whose vertices lie on the cone along ±x and ±y (the full μ where a jump pushes) and whose
 /// sides come within cos(π/8) = 0.924 of it in between (F_z ≥ F_min is a variable bound). The
 /// paper's pyramid |F_x|, |F_y| ≤ μ F_z circumscribes the cone instead: its corners reach √2 μ,
-/// and the plans used them (the forward jump's rear feet pushed at |F_xy| = 0.56 F_z under
-/// μ = 0.45), a force the plant's Coulomb friction, isotropic, cannot give at that μ.
+/// the plans pushed in them, and the plant's Coulomb friction, isotropic, cannot give that
+/// (benchmarks/RESULTS.md, "Robustness", the friction cone).
 struct FrictionPolygon {
   static constexpr int kInputSize = 3;
   static constexpr int kOutputSize = 8;

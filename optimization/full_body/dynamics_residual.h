@@ -53,9 +53,8 @@ struct FullBodyKnotData {
   bool world_frame_step = false;                      // the step of knot_step.h
   /// How far below the foot frame's origin (world −z) a stance force acts: the foot sphere's
   /// radius, where the sphere touches flat ground and where the plant applies its contact force.
-  /// At the sphere's centre instead, a roll's stance push has the wrong arm by r·F: 7-8.5 % of its
-  /// flight momentum (benchmarks/RESULTS.md, "Robustness", the contact point). 0: at the frame's
-  /// origin.
+  /// At the sphere's centre instead, a stance force's arm is off by r (benchmarks/RESULTS.md,
+  /// "Robustness", the contact point). 0: at the frame's origin.
   double contact_depth = 0.0;
 
   /// The world point where a stance force on the foot at world position `foot` acts.

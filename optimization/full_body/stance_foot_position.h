@@ -10,8 +10,8 @@
 // world rotation since R̄ (its orientation in the initial guess at the stance's first knot). Then
 // ẏ = v + r e_z × J_l⁻¹(φ) ω, and the lowest point's velocity v + r e_z × ω is zero exactly for a
 // turn about a fixed axis (J_l⁻¹(φ) φ = φ), to second order in φ otherwise. A pinned centre
-// instead slides that point at r·ω: 0.2 m/s at a push's 10 rad/s, the calf turning 0.3-0.7 rad in
-// a stance, so the plant's feet roll 3-14 mm from where the plan holds them.
+// instead slides that point at r·ω, and the plant's feet roll away from where the plan holds
+// them (benchmarks/RESULTS.md, "Robustness", the contact point).
 //
 // Its Jacobian is analytic (FirstOrderKnotSet takes it instead of AutoDiff): with the model's
 // tangent at q = (p, R_ref Exp(δ), q_j) (base velocity and rate in the base frame), the foot's
