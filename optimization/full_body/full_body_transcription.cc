@@ -475,7 +475,7 @@ void FullBodyTranscription::AddStanceAndContact(const FullBodyReference& referen
             model_, guess_work,
             data_->Configuration<double>(first, q_guess.segment<18>(18 * first)));
         stance.rest_rotations.push_back(
-            StanceFootPosition::FrameRotation(model_, guess_work, foot_frames_[f]));
+            multibody::UpdateFramePlacement(model_, guess_work, foot_frames_[f]).rotation());
       }
       targets.push_back(reference.contact_points.col(static_cast<int>(f)) +
                         Eigen::Vector3d(0.0, 0.0, a1.foot_radius));

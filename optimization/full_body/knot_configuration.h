@@ -100,15 +100,22 @@ void KnotCoordinateDerivative(const Eigen::Vector4d& base_quaternion, const Eige
   out.template rightCols<kFbJoints>() = d_tangent.template rightCols<kFbJoints>();
 }
 
-/// The linear rows (3 × nv) of frame `frame_id`'s LOCAL_WORLD_ALIGNED Jacobian, the ∂f/∂ν of its
-/// world position for KnotCoordinateDerivative, from `work`'s placements (run the forward
-/// kinematics first). A per-thread buffer, sized once: valid until this thread's next call.
-inline auto FrameLinearJacobian(const multibody::Model& model, multibody::Data& work,
-                                int frame_id) {
+/// Frame `frame_id`'s LOCAL_WORLD_ALIGNED Jacobian (6 × nv: linear rows, the ∂f/∂ν of its world
+/// position for KnotCoordinateDerivative, then angular), from `work`'s placements (run the
+/// forward kinematics first). A per-thread buffer, sized once: valid until this thread's next
+/// call.
+inline const multibody::Matrix6X<double>& FrameWorldJacobian(const multibody::Model& model,
+                                                             multibody::Data& work, int frame_id) {
   thread_local multibody::Matrix6X<double> jacobian;
   multibody::FrameJacobian(model, work, frame_id, multibody::ReferenceFrame::kLocalWorldAligned,
                            jacobian);
-  return jacobian.topRows<3>();
+  return jacobian;
+}
+
+/// Its linear rows (3 × nv), the same buffer.
+inline auto FrameLinearJacobian(const multibody::Model& model, multibody::Data& work,
+                                int frame_id) {
+  return FrameWorldJacobian(model, work, frame_id).topRows<3>();
 }
 
 /// A DataTpl<T> per thread and scalar type, built once for `model` (per-knot functors run many

@@ -28,7 +28,6 @@
 #include <Eigen/Core>
 
 #include "framework/math/so3.h"
-#include "models/multibody/jacobian.h"
 #include "models/multibody/kinematics.h"
 #include "optimization/full_body/dynamics_residual.h"
 
@@ -56,11 +55,7 @@ struct StanceFootPosition {
     multibody::DataTpl<T>& work = FullBodyWorkspace<T>(model);
     multibody::ForwardKinematics(model, work, q);
     y = multibody::FramePosition(model, work, foot_frames[j]);
-    if (rolling()) {
-      const Eigen::Matrix<T, 3, 1> phi = math::Log(Eigen::Matrix<T, 3, 3>(
-          FrameRotation(model, work, foot_frames[j]) * rest_rotations[j].transpose().cast<T>()));
-      y += T(rolling_radius) * Eigen::Matrix<T, 3, 1>::UnitZ().cross(phi);
-    }
+    if (rolling()) y += T(rolling_radius) * Eigen::Matrix<T, 3, 1>::UnitZ().cross(Roll(work, j));
   }
 
   void ValueAndJacobian(int j, const Eigen::Matrix<double, kInputSize, 1>& x,
@@ -76,11 +71,9 @@ struct StanceFootPosition {
                                FrameLinearJacobian(model, work, foot_frames[j]), jacobian);
       return;
     }
-    thread_local multibody::Matrix6X<double> frame_jacobian;
-    multibody::FrameJacobian(model, work, foot_frames[j],
-                             multibody::ReferenceFrame::kLocalWorldAligned, frame_jacobian);
-    const Eigen::Vector3d phi = math::Log(Eigen::Matrix3d(
-        FrameRotation(model, work, foot_frames[j]) * rest_rotations[j].transpose()));
+    const multibody::Matrix6X<double>& frame_jacobian =
+        FrameWorldJacobian(model, work, foot_frames[j]);
+    const Eigen::Vector3d phi = Roll(work, j);
     const Eigen::Matrix3d roll =
         rolling_radius * math::Hat(Eigen::Vector3d::UnitZ()) * math::RightJacobianInverse(-phi);
     y += rolling_radius * Eigen::Vector3d::UnitZ().cross(phi);
@@ -91,12 +84,13 @@ struct StanceFootPosition {
 
   bool rolling() const { return rolling_radius > 0.0; }
 
-  /// The world rotation of frame `frame_id` from `work`'s body placements.
+  /// φ = Log(R_f R̄ᵀ) of row block j, from `work`'s body placements.
   template <class T>
-  static Eigen::Matrix<T, 3, 3> FrameRotation(const multibody::Model& model,
-                                              const multibody::DataTpl<T>& work, int frame_id) {
-    const multibody::Frame& frame = model.frames[frame_id];
-    return work.oMi[frame.body].rotation() * frame.placement.rotation().template cast<T>();
+  Eigen::Matrix<T, 3, 1> Roll(multibody::DataTpl<T>& work, int j) const {
+    const Eigen::Matrix<T, 3, 3> rotation =
+        multibody::UpdateFramePlacement(*data->model, work, foot_frames[j]).rotation();
+    return math::Log(
+        Eigen::Matrix<T, 3, 3>(rotation * rest_rotations[j].transpose().template cast<T>()));
   }
 };
 
